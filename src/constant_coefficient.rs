@@ -41,11 +41,10 @@
 //! ```
 
 use crate::creepage::{Creepage, LeftRight, WheelsetCreepages};
-use crate::error::{check_closed, check_positive_upto, InputError};
-use crate::hertz::{check_normal_load, ContactEllipse};
-use crate::kalker::KalkerCoefficients;
+use crate::contact::Contact;
+use crate::error::{check_closed, InputError};
+use crate::limits;
 use crate::linear::CreepForces;
-use crate::material::check_shear_modulus;
 use serde::{Deserialize, Serialize};
 
 /// Creep coefficients of the constant-coefficient model (Garg & Dukkipati
@@ -99,29 +98,17 @@ impl ConstantCoefficients {
         }
     }
 
-    /// Kalker's linear-theory values for a contact ellipse and shear modulus
-    /// G \[Pa\] (1e6..=1e12): f11 = G c^2 c11, f22 = G c^2 c22,
-    /// f23 = G c^3 c23, f33 = G c^4 c33 (seed 000 eq. 4.12; Garg &
-    /// Dukkipati's f_ij with c^2 = ab), so this model then equals
-    /// [`crate::linear::creep_force_linear`] below the Coulomb limit.
+    /// Kalker's linear-theory values of a contact: f11 = G c^2 c11,
+    /// f22 = G c^2 c22, f23 = G c^3 c23, f33 = G c^4 c33 (seed 000
+    /// eq. 4.12; Garg & Dukkipati's f_ij with c^2 = ab), so this model then
+    /// equals [`crate::linear::creep_force_linear`] below the Coulomb limit.
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `shear_modulus`, or a coefficient
-    /// out of the range of [`ConstantCoefficients::new`].
-    pub fn from_kalker(
-        shear_modulus: f64,
-        ellipse: &ContactEllipse,
-        k: &KalkerCoefficients,
-    ) -> Result<Self, InputError> {
-        let g = check_shear_modulus(shear_modulus)?;
-        let c = ellipse.c();
-        let gc2 = g * c * c;
-        ConstantCoefficients::new(
-            gc2 * k.c11,
-            gc2 * k.c22,
-            gc2 * c * k.c23,
-            gc2 * c * c * k.c33,
-        )
+    /// [`InputError::OutOfRange`] for a coefficient out of the range of
+    /// [`ConstantCoefficients::new`] (an extreme contact).
+    pub fn from_kalker(contact: &Contact) -> Result<Self, InputError> {
+        let k = contact.stiffness();
+        ConstantCoefficients::new(k.k11, k.k22, k.k23, k.k33)
     }
 }
 
@@ -142,12 +129,12 @@ pub struct ConstantCoefficientForces {
 
 /// The constant-coefficient model at one wheel: linear forces from
 /// `coefficients` and `creepage`, limited to mu N with the normal load
-/// `normal_load` N \[N\] (1e-3 <= N <= 1e7) and friction coefficient `mu`
-/// (0..=1; mu = 0 gives zero forces).
+/// `normal_load` N \[N\] ([`limits::NORMAL_LOAD`]) and friction
+/// coefficient `mu` ([`limits::FRICTION`]).
 ///
 /// # Errors
 /// [`InputError::OutOfRange`] naming `normal_load`, `friction`, a
-/// coefficient (`f11`, ...) or a creepage (`longitudinal`, ...).
+/// coefficient (`f11`, ...) or a creepage (`creepage.longitudinal`, ...).
 pub fn creep_force_constant_coefficient(
     coefficients: &ConstantCoefficients,
     creepage: &Creepage,
@@ -156,8 +143,8 @@ pub fn creep_force_constant_coefficient(
 ) -> Result<ConstantCoefficientForces, InputError> {
     let k = coefficients.validated()?;
     let c = creepage.validated()?;
-    let n = check_normal_load(normal_load)?;
-    let mu = check_closed("friction", mu, 0.0, 1.0, "0 <= mu <= 1")?;
+    let n = limits::NORMAL_LOAD.check(normal_load)?;
+    let mu = limits::FRICTION.check(mu)?;
     let (xi, eta, phi) = (c.longitudinal, c.lateral, c.spin);
     // Garg & Dukkipati's linear forces in Kalker's signs (module docs).
     let unlimited = CreepForces {
@@ -226,7 +213,7 @@ pub fn creep_force_constant_coefficient_wheelset(
 
 /// The normal load at which a tangential force F_t \[N\] sits exactly at the
 /// Coulomb limit: N = |F_t| / mu (seed 002 sec. IV: f_n = f_t / mu, here as
-/// a magnitude). `mu` in 0 < mu <= 1, |F_t| <= 1e9 N.
+/// a magnitude). `mu` in the range of [`limits::FRICTION`], |F_t| <= 1e9 N.
 ///
 /// ```
 /// // seed 002: mu = 0.15, f_t = -8.5622e5 N  ->  |f_n| = 5.7081e6 N
@@ -244,7 +231,7 @@ pub fn normal_load_at_adhesion_limit(tangential_force: f64, mu: f64) -> Result<f
         1e9,
         "-1e9 N <= F_t <= 1e9 N",
     )?;
-    let mu = check_positive_upto("friction", mu, 0.0, 1.0, "0 < mu <= 1")?;
+    let mu = limits::FRICTION.check(mu)?;
     Ok(ft.abs() / mu)
 }
 
@@ -253,19 +240,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn zero_friction_gives_zero_forces_and_full_slip() {
+    fn smallest_friction_caps_the_forces_at_mu_n() {
         let k = ConstantCoefficients::seed004();
         let c = Creepage::new(1e-3, 1e-3, 0.0).unwrap();
-        let r = creep_force_constant_coefficient(&k, &c, 1e5, 0.0).unwrap();
-        assert_eq!(r.forces, CreepForces::default());
+        let r = creep_force_constant_coefficient(&k, &c, 1e5, 1e-4).unwrap();
+        assert!((r.forces.fx.hypot(r.forces.fy) - 10.0).abs() < 1e-9);
         assert!(!r.in_adhesion);
-        assert_eq!(r.adhesion_used, 0.0);
+        assert!((r.adhesion_used - 1e-4).abs() < 1e-15);
+        let e = creep_force_constant_coefficient(&k, &c, 1e5, 0.0).unwrap_err();
+        assert_eq!(e.field(), "friction");
     }
 
     #[test]
-    fn zero_creepage_is_in_adhesion_even_with_zero_friction() {
+    fn zero_creepage_is_in_adhesion_even_with_the_smallest_friction() {
         let k = ConstantCoefficients::seed004();
-        let r = creep_force_constant_coefficient(&k, &Creepage::default(), 1e5, 0.0).unwrap();
+        let r = creep_force_constant_coefficient(&k, &Creepage::default(), 1e5, 1e-4).unwrap();
         assert!(r.in_adhesion);
         assert_eq!(r.adhesion_demand, 0.0);
     }

@@ -74,6 +74,7 @@
 //! ```
 
 use crate::error::{check_closed, out_of_range, InputError};
+use crate::limits;
 use serde::{Deserialize, Serialize};
 
 /// Allowed range of xi and eta in words.
@@ -100,12 +101,13 @@ impl Creepage {
     /// Validated creepages.
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `longitudinal`, `lateral` or `spin`.
+    /// [`InputError::OutOfRange`] naming `creepage.longitudinal`,
+    /// `creepage.lateral` or `creepage.spin` ([`limits`]).
     pub fn new(longitudinal: f64, lateral: f64, spin: f64) -> Result<Self, InputError> {
         Ok(Creepage {
-            longitudinal: check_closed("longitudinal", longitudinal, -1.0, 1.0, CREEPAGE_RANGE)?,
-            lateral: check_closed("lateral", lateral, -1.0, 1.0, CREEPAGE_RANGE)?,
-            spin: check_closed("spin", spin, -1000.0, 1000.0, SPIN_RANGE)?,
+            longitudinal: limits::LONGITUDINAL_CREEPAGE.check(longitudinal)?,
+            lateral: limits::LATERAL_CREEPAGE.check(lateral)?,
+            spin: limits::SPIN_CREEPAGE.check(spin)?,
         })
     }
 

@@ -26,15 +26,12 @@
 //! ```
 
 use crate::elliptic::{ellip_d, ellip_k};
-use crate::error::{check_closed, check_positive_upto, out_of_range, InputError};
+use crate::error::{out_of_range, InputError};
+use crate::limits;
 use crate::material::Material;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Allowed range of a semi-axis in words.
-pub const SEMI_AXIS_RANGE: &str = "1e-6 m <= semi-axis <= 1 m";
-/// Allowed range of the normal load in words.
-pub const NORMAL_LOAD_RANGE: &str = "1e-3 N <= N <= 1e7 N";
 
 /// A contact ellipse: semi-axis `a` along the rolling direction x and `b`
 /// laterally along y.
@@ -50,10 +47,21 @@ impl ContactEllipse {
     /// Validated ellipse from its semi-axes \[m\].
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `a` or `b` when not in 1e-6..=1 m.
+    /// [`InputError::OutOfRange`] naming `contact.semi_axes.a` or
+    /// `contact.semi_axes.b` when not in 1e-6..=1 m
+    /// ([`limits::SEMI_AXIS_A`]).
     pub fn new(a: f64, b: f64) -> Result<Self, InputError> {
-        let a = check_positive_upto("a", a, 1e-6 * (1.0 - 1e-12), 1.0, SEMI_AXIS_RANGE)?;
-        let b = check_positive_upto("b", b, 1e-6 * (1.0 - 1e-12), 1.0, SEMI_AXIS_RANGE)?;
+        // A relative slack of 1e-12 at the lower end absorbs the rounding
+        // of an ellipse scaled from a range-end one.
+        let slack = |l: &limits::Limit, v: f64| {
+            if v >= l.min * (1.0 - 1e-12) && v < l.min {
+                Ok(v)
+            } else {
+                l.check(v)
+            }
+        };
+        let a = slack(&limits::SEMI_AXIS_A, a)?;
+        let b = slack(&limits::SEMI_AXIS_B, b)?;
         Ok(ContactEllipse { a, b })
     }
 
@@ -84,33 +92,16 @@ impl ContactEllipse {
     }
 }
 
-/// Checks a normal load N \[N\]: 1e-3 <= N <= 1e7 (smaller loads underflow
-/// mu N).
-///
-/// # Errors
-/// [`InputError::OutOfRange`] naming `normal_load`.
-pub fn check_normal_load(n: f64) -> Result<f64, InputError> {
-    check_closed("normal_load", n, 1e-3, 1e7, NORMAL_LOAD_RANGE)
-}
-
-/// Allowed range of a curvature A or B in words.
-pub const CURVATURE_RANGE: &str = "1e-3 1/m <= curvature <= 1e4 1/m";
 /// Allowed range of the curvature ratio in words.
 pub const CURVATURE_RATIO_RANGE: &str =
     "1e-3 <= curvature_a / curvature_b <= 1e3 (A/B of the gap h = A x^2 + B y^2)";
-/// Allowed range of a principal radius in words.
-pub const RADIUS_RANGE: &str = "1e-3 m <= |R| <= 1e4 m (convex > 0, concave < 0), or null for flat";
-/// Allowed range of the semi-axis ratio in words.
-pub const B_OVER_A_RANGE: &str = "0.01 <= b/a <= 100";
-/// Allowed range of the curvature sum in words.
-pub const CURVATURE_SUM_RANGE: &str = "2e-3 1/m <= A + B <= 2e4 1/m";
 /// Message when load and curvatures give an ellipse outside [`SEMI_AXIS_RANGE`].
 const SIZE_RANGE: &str =
     "1e-3 <= N <= 1e7 N, and load and curvatures must give semi-axes in 1e-6 m..1 m";
 
-/// Lower and upper curvature bounds [1/m].
-const CURVATURE_MIN: f64 = 1e-3;
-const CURVATURE_MAX: f64 = 1e4;
+/// Lower and upper curvature bounds [1/m] ([`limits::CURVATURE_A`]).
+const CURVATURE_MIN: f64 = limits::CURVATURE_A.min;
+const CURVATURE_MAX: f64 = limits::CURVATURE_A.max;
 /// Curvature ratio bounds (a relative slack of 1e-12 absorbs the rounding
 /// of a ratio formed from range-end inputs).
 const RATIO_MIN: f64 = 1e-3 * (1.0 - 1e-12);
@@ -125,8 +116,8 @@ impl ContactEllipse {
     /// [`InputError::OutOfRange`] naming `normal_load` for a bad load, or
     /// `a`/`b` when the scaled ellipse leaves 1e-6..1 m.
     pub fn scaled_to_load(&self, from_load: f64, to_load: f64) -> Result<Self, InputError> {
-        let n0 = check_normal_load(from_load)?;
-        let n1 = check_normal_load(to_load)?;
+        let n0 = limits::NORMAL_LOAD.check(from_load)?;
+        let n1 = limits::NORMAL_LOAD.check(to_load)?;
         let s = (n1 / n0).cbrt();
         ContactEllipse::new(self.a * s, self.b * s)
     }
@@ -154,15 +145,22 @@ pub struct HertzSolution {
 /// convex positive, concave negative (e.g. a worn wheel's hollow or flange
 /// root), `None` for flat. Each given radius must satisfy
 /// 1e-3 m <= |R| <= 1e4 m.
+///
+/// In a case this is the `contact.radii` object (null or absent: flat).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ContactRadii {
     /// Wheel rolling radius, in the x-z plane \[m\] (about 0.3..0.6 m).
+    #[serde(default)]
     pub wheel_rolling: Option<f64>,
     /// Wheel profile radius, in the y-z plane \[m\] (`None` for a cone).
+    #[serde(default)]
     pub wheel_transverse: Option<f64>,
     /// Rail head profile radius, in the y-z plane \[m\] (crown about 0.3 m).
+    #[serde(default)]
     pub rail_transverse: Option<f64>,
     /// Rail radius along the track, in the x-z plane \[m\] (`None` straight).
+    #[serde(default)]
     pub rail_longitudinal: Option<f64>,
 }
 
@@ -284,27 +282,23 @@ pub fn hertz_ellipse_from_curvatures(
     normal_load: f64,
     material: &Material,
 ) -> Result<HertzSolution, InputError> {
-    let ca = check_closed(
-        "curvature_a",
-        a_curv,
-        CURVATURE_MIN,
-        CURVATURE_MAX,
-        CURVATURE_RANGE,
-    )?;
-    let cb = check_closed(
-        "curvature_b",
-        b_curv,
-        CURVATURE_MIN,
-        CURVATURE_MAX,
-        CURVATURE_RANGE,
-    )?;
-    let n = check_normal_load(normal_load)?;
+    let ca = limits::CURVATURE_A.check(a_curv)?;
+    let cb = limits::CURVATURE_B.check(b_curv)?;
+    let n = limits::NORMAL_LOAD.check(normal_load)?;
     let ratio = ca / cb;
     if ratio < RATIO_MIN {
-        return Err(out_of_range("curvature_a", ca, CURVATURE_RATIO_RANGE));
+        return Err(out_of_range(
+            limits::CURVATURE_A.field,
+            ca,
+            CURVATURE_RATIO_RANGE,
+        ));
     }
     if ratio > RATIO_MAX {
-        return Err(out_of_range("curvature_b", cb, CURVATURE_RATIO_RANGE));
+        return Err(out_of_range(
+            limits::CURVATURE_B.field,
+            cb,
+            CURVATURE_RATIO_RANGE,
+        ));
     }
     let estar = material.contact_modulus();
     // The major semi-axis lies along the smaller curvature.
@@ -320,25 +314,22 @@ pub fn hertz_ellipse_from_curvatures(
 }
 
 /// Curvature 1/R of one optional radius, validated [1/m].
-fn radius_curvature(field: &'static str, r: Option<f64>) -> Result<f64, InputError> {
+fn radius_curvature(limit: &limits::Limit, r: Option<f64>) -> Result<f64, InputError> {
     match r {
         None => Ok(0.0),
-        Some(r) => {
-            let m = check_closed(field, r.abs(), 1e-3, 1e4, RADIUS_RANGE)
-                .map_err(|_| out_of_range(field, r, RADIUS_RANGE))?;
-            Ok(1.0 / (m.copysign(r)))
-        }
+        Some(r) => Ok(1.0 / limit.check(r)?),
     }
 }
 
 /// Combined curvature (1/R1 + 1/R2)/2 of one direction, with an error
 /// naming the offending radius when it is not > 0 or out of range.
 fn direction_curvature(
-    (f1, r1): (&'static str, Option<f64>),
-    (f2, r2): (&'static str, Option<f64>),
+    (l1, r1): (&limits::Limit, Option<f64>),
+    (l2, r2): (&limits::Limit, Option<f64>),
     allowed: &'static str,
 ) -> Result<f64, InputError> {
-    let (k1, k2) = (radius_curvature(f1, r1)?, radius_curvature(f2, r2)?);
+    let (k1, k2) = (radius_curvature(l1, r1)?, radius_curvature(l2, r2)?);
+    let (f1, f2) = (l1.field, l2.field);
     let c = 0.5 * (k1 + k2);
     if (CURVATURE_MIN..=CURVATURE_MAX).contains(&c) {
         return Ok(c);
@@ -398,23 +389,23 @@ pub fn hertz_ellipse_from_radii(
     const B_RANGE: &str = "(1/wheel_transverse + 1/rail_transverse)/2 must lie in 1e-3..1e4 1/m \
          (a concave radius must be larger in magnitude than the convex one)";
     let ca = direction_curvature(
-        ("wheel_rolling", radii.wheel_rolling),
-        ("rail_longitudinal", radii.rail_longitudinal),
+        (&limits::WHEEL_ROLLING_RADIUS, radii.wheel_rolling),
+        (&limits::RAIL_LONGITUDINAL_RADIUS, radii.rail_longitudinal),
         A_RANGE,
     )?;
     let cb = direction_curvature(
-        ("wheel_transverse", radii.wheel_transverse),
-        ("rail_transverse", radii.rail_transverse),
+        (&limits::WHEEL_TRANSVERSE_RADIUS, radii.wheel_transverse),
+        (&limits::RAIL_TRANSVERSE_RADIUS, radii.rail_transverse),
         B_RANGE,
     )?;
     hertz_ellipse_from_curvatures(ca, cb, normal_load, material).map_err(|e| match e.field() {
-        "curvature_a" => out_of_range(
-            "wheel_rolling",
+        f if f == limits::CURVATURE_A.field => out_of_range(
+            limits::WHEEL_ROLLING_RADIUS.field,
             radii.wheel_rolling.unwrap_or(f64::INFINITY),
             CURVATURE_RATIO_RANGE,
         ),
-        "curvature_b" => out_of_range(
-            "wheel_transverse",
+        f if f == limits::CURVATURE_B.field => out_of_range(
+            limits::WHEEL_TRANSVERSE_RADIUS.field,
             radii.wheel_transverse.unwrap_or(f64::INFINITY),
             CURVATURE_RATIO_RANGE,
         ),
@@ -456,15 +447,9 @@ pub fn hertz_ellipse_from_shape(
     normal_load: f64,
     material: &Material,
 ) -> Result<HertzSolution, InputError> {
-    let q = check_closed("b_over_a", b_over_a, 0.01, 100.0, B_OVER_A_RANGE)?;
-    let s = check_closed(
-        "curvature_sum",
-        curvature_sum,
-        2e-3,
-        2e4,
-        CURVATURE_SUM_RANGE,
-    )?;
-    let n = check_normal_load(normal_load)?;
+    let q = limits::B_OVER_A.check(b_over_a)?;
+    let s = limits::CURVATURE_SUM.check(curvature_sum)?;
+    let n = limits::NORMAL_LOAD.check(normal_load)?;
     let estar = material.contact_modulus();
     let k = if q <= 1.0 { q } else { 1.0 / q };
     let mc = k * k;

@@ -55,22 +55,19 @@
 //! let f = kalker_coefficients_with(1.0, 0.28, KalkerMethod::HandbookFit).unwrap();
 //! assert!((f.c11 - 4.2523).abs() < 1e-12);
 //! // Out-of-range input is an error naming the field.
-//! assert_eq!(kalker_coefficients(0.0, 0.28).unwrap_err().field(), "b_over_a");
+//! assert_eq!(kalker_coefficients(0.0, 0.28).unwrap_err().field(), "contact.shape.b_over_a");
 //! ```
 
 use crate::elliptic::{carlson_rd, carlson_rf};
-use crate::error::{check_closed, InputError};
+use crate::error::InputError;
+use crate::limits::{self, Limit};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-/// Smallest accepted ellipse ratio b/a [-].
-pub const B_OVER_A_MIN: f64 = 0.01;
+/// Smallest accepted ellipse ratio b/a [-] ([`limits::B_OVER_A`]).
+pub const B_OVER_A_MIN: f64 = limits::B_OVER_A.min;
 /// Largest accepted ellipse ratio b/a [-].
-pub const B_OVER_A_MAX: f64 = 100.0;
-/// Allowed range of b/a in words.
-pub const B_OVER_A_RANGE: &str = "0.01 <= b/a <= 100";
-/// Allowed range of Poisson's ratio in words (the material's).
-pub use crate::material::POISSON_RANGE;
+pub const B_OVER_A_MAX: f64 = limits::B_OVER_A.max;
 /// Smallest b/a accepted by [`KalkerMethod::HandbookFit`] (1/25, seed 000).
 pub const HANDBOOK_FIT_MIN: f64 = 1.0 / 25.0;
 /// Largest b/a accepted by [`KalkerMethod::HandbookFit`] (25, seed 000).
@@ -378,16 +375,11 @@ pub enum KalkerMethod {
     ClosedForm,
 }
 
-/// Checks b/a and nu against [`B_OVER_A_RANGE`] and [`POISSON_RANGE`].
+/// Checks b/a and nu against [`limits::B_OVER_A`] and
+/// [`limits::POISSON_RATIO`].
 fn check_inputs(b_over_a: f64, nu: f64) -> Result<(), InputError> {
-    check_closed(
-        "b_over_a",
-        b_over_a,
-        B_OVER_A_MIN,
-        B_OVER_A_MAX,
-        B_OVER_A_RANGE,
-    )?;
-    check_closed("poisson_ratio", nu, 0.0, 0.5, POISSON_RANGE)?;
+    limits::B_OVER_A.check(b_over_a)?;
+    limits::POISSON_RATIO.check(nu)?;
     Ok(())
 }
 
@@ -445,18 +437,18 @@ fn check_inputs(b_over_a: f64, nu: f64) -> Result<(), InputError> {
 /// join exists. Treat c33 for b/a < 0.1 as uncertain by about 5%.
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `b_over_a` (NaN, infinite or outside
-/// [`B_OVER_A_RANGE`]) or `poisson_ratio` (outside [`POISSON_RANGE`]).
+/// [`InputError::OutOfRange`] naming `contact.shape.b_over_a` (NaN, infinite or outside
+/// [`limits::B_OVER_A`]) or `poisson_ratio` (outside [`limits::POISSON_RATIO`]).
 pub fn kalker_coefficients(b_over_a: f64, nu: f64) -> Result<KalkerCoefficients, InputError> {
     kalker_coefficients_with(b_over_a, nu, KalkerMethod::Table)
 }
 
 /// Kalker's coefficients by the chosen [`KalkerMethod`]; `b_over_a` = b/a
-/// [-] in [`B_OVER_A_RANGE`], `nu` [-] in [`POISSON_RANGE`]. The
+/// [-] in [`limits::B_OVER_A`], `nu` [-] in [`limits::POISSON_RATIO`]. The
 /// errors of each method are documented on its variant.
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `b_over_a` or `poisson_ratio` when out
+/// [`InputError::OutOfRange`] naming `contact.shape.b_over_a` or `material.poisson_ratio` when out
 /// of range; for [`KalkerMethod::HandbookFit`] also `b_over_a` outside
 /// [`HANDBOOK_FIT_RANGE`].
 pub fn kalker_coefficients_with(
@@ -468,13 +460,12 @@ pub fn kalker_coefficients_with(
     Ok(match method {
         KalkerMethod::Table => KalkerCoefficients::from_array(table_method(b_over_a, nu)),
         KalkerMethod::HandbookFit => {
-            check_closed(
-                "b_over_a",
-                b_over_a,
-                HANDBOOK_FIT_MIN,
-                HANDBOOK_FIT_MAX,
-                HANDBOOK_FIT_RANGE,
-            )?;
+            Limit {
+                min: HANDBOOK_FIT_MIN,
+                max: HANDBOOK_FIT_MAX,
+                ..limits::B_OVER_A
+            }
+            .check(b_over_a)?;
             let fit = handbook_fit(b_over_a);
             let c33 = table_method(b_over_a, nu)[3];
             KalkerCoefficients {
@@ -517,7 +508,7 @@ pub fn kalker_coefficients_with(
 /// Kalker's own text: unverified.
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `b_over_a` or `poisson_ratio`.
+/// [`InputError::OutOfRange`] naming `contact.shape.b_over_a` or `material.poisson_ratio`.
 pub fn kalker_asymptote(b_over_a: f64, nu: f64) -> Result<KalkerCoefficients, InputError> {
     check_inputs(b_over_a, nu)?;
     let side = if b_over_a <= 1.0 {

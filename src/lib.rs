@@ -76,6 +76,7 @@
 
 pub mod case;
 pub mod constant_coefficient;
+pub mod contact;
 pub mod creepage;
 pub mod elliptic;
 pub mod error;
@@ -86,8 +87,11 @@ pub mod hertz;
 #[allow(clippy::approx_constant)]
 pub mod kalker;
 pub mod laws;
+pub mod limits;
 pub mod linear;
+pub mod map;
 pub mod material;
+pub mod model;
 pub mod plot;
 pub mod power;
 pub mod surface;

@@ -12,7 +12,7 @@ mod cli {
     use railcontact::exact::ExactSolver;
     use railcontact::fastsim::FastsimSolver;
     use railcontact::plot::ellipse::Palette;
-    use railcontact::plot::slipmap::draw_slip_map_titled;
+    use railcontact::plot::slipmap::draw_slip_map;
     use railcontact::sweep::{saturation_curves, SweepDirection, SweepSpec};
     use std::io::Read;
     use std::process::ExitCode;
@@ -79,22 +79,23 @@ mod cli {
     }
 
     fn map(text: &str, format: MapFormat, model: MapModel) -> Result<String, String> {
-        let case = parse_case(text).map_err(|e| e.to_string())?;
-        let p = case.prepare().map_err(|e| e.to_string())?;
+        let p = parse_case(text)
+            .and_then(|case| case.resolve())
+            .map_err(|e| e.to_string())?;
         let mut fastsim = FastsimSolver::new();
         let mut exact = ExactSolver::new();
-        let (view, title) = match model {
+        let view = match model {
             MapModel::Fastsim => {
                 fastsim
-                    .solve(&p.fastsim_input(p.creepage), &p.fastsim)
+                    .solve(p.contact(), p.creepage(), p.fastsim())
                     .map_err(|e| e.to_string())?;
-                (fastsim.map(), "FASTSIM")
+                fastsim.map()
             }
             MapModel::Exact => {
                 exact
-                    .solve(&p.exact_input(p.creepage), &case.exact.unwrap_or_default())
+                    .solve(p.contact(), p.creepage(), &p.exact_or_default())
                     .map_err(|e| e.to_string())?;
-                (exact.map().as_fastsim_map(), "Exact theory")
+                exact.map()
             }
         };
         match format {
@@ -103,7 +104,7 @@ mod cli {
                 let mut svg = String::new();
                 {
                     let root = SVGBackend::with_string(&mut svg, (720, 540)).into_drawing_area();
-                    draw_slip_map_titled(&root, &view, &Palette::LIGHT, title)
+                    draw_slip_map(&root, view, &Palette::LIGHT)
                         .map_err(|e| format!("map: drawing failed: {e}"))?;
                     root.present()
                         .map_err(|e| format!("map: drawing failed: {e}"))?;

@@ -1,7 +1,8 @@
 //! Elastic constants of the wheel and rail steel (both bodies share one
 //! material: Kalker's "quasi-identical" bodies).
 
-use crate::error::{check_closed, check_positive_upto, InputError};
+use crate::error::InputError;
+use crate::limits;
 use serde::{Deserialize, Serialize};
 
 /// Combined elastic constants. Construct with [`Material::from_shear`] or
@@ -14,27 +15,6 @@ pub struct Material {
     pub poisson_ratio: f64,
 }
 
-/// Allowed range of G in words.
-pub const SHEAR_MODULUS_RANGE: &str = "1e6 Pa <= G <= 1e12 Pa";
-/// Allowed range of E in words.
-pub const YOUNGS_MODULUS_RANGE: &str = "2e6 Pa <= E <= 3e12 Pa";
-/// Allowed range of nu in words.
-pub const POISSON_RANGE: &str = "0 <= nu <= 0.5";
-
-/// Checks a shear modulus G \[Pa\]: 1e6 <= G <= 1e12, finite.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] naming `shear_modulus`.
-pub fn check_shear_modulus(shear_modulus: f64) -> Result<f64, InputError> {
-    check_closed(
-        "shear_modulus",
-        shear_modulus,
-        1e6,
-        1e12,
-        SHEAR_MODULUS_RANGE,
-    )
-}
-
 impl Material {
     /// Railway steel: E = 2.1e11 Pa and nu = 0.28, so G = 8.203e10 Pa.
     pub const STEEL: Material = Material {
@@ -45,10 +25,10 @@ impl Material {
     /// From the shear modulus G \[Pa\] and Poisson's ratio nu [-].
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `shear_modulus` or `poisson_ratio`.
+    /// [`InputError::OutOfRange`] naming `material.shear_modulus` or `material.poisson_ratio`.
     pub fn from_shear(shear_modulus: f64, poisson_ratio: f64) -> Result<Self, InputError> {
-        let g = check_shear_modulus(shear_modulus)?;
-        let nu = check_closed("poisson_ratio", poisson_ratio, 0.0, 0.5, POISSON_RANGE)?;
+        let g = limits::SHEAR_MODULUS.check(shear_modulus)?;
+        let nu = limits::POISSON_RATIO.check(poisson_ratio)?;
         Ok(Material {
             shear_modulus: g,
             poisson_ratio: nu,
@@ -59,16 +39,10 @@ impl Material {
     /// G = E / (2 (1 + nu)).
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `youngs_modulus` or `poisson_ratio`.
+    /// [`InputError::OutOfRange`] naming `material.youngs_modulus` or `material.poisson_ratio`.
     pub fn from_youngs(youngs_modulus: f64, poisson_ratio: f64) -> Result<Self, InputError> {
-        let e = check_positive_upto(
-            "youngs_modulus",
-            youngs_modulus,
-            2e6 - 1e-9,
-            3e12,
-            YOUNGS_MODULUS_RANGE,
-        )?;
-        let nu = check_closed("poisson_ratio", poisson_ratio, 0.0, 0.5, POISSON_RANGE)?;
+        let e = limits::YOUNGS_MODULUS.check(youngs_modulus)?;
+        let nu = limits::POISSON_RATIO.check(poisson_ratio)?;
         Ok(Material {
             shear_modulus: e / (2.0 * (1.0 + nu)),
             poisson_ratio: nu,

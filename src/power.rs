@@ -25,21 +25,21 @@
 //! quadratic form (tested).
 //!
 //! ```
-//! use railcontact::{creepage::Creepage, linear::CreepForces, power::friction_power};
+//! use railcontact::{contact::Contact, creepage::Creepage, hertz::ContactEllipse};
+//! use railcontact::{linear::CreepForces, material::Material, power::friction_power};
+//! let e = ContactEllipse::new(0.006, 0.006).unwrap();
+//! let contact = Contact::new(Material::STEEL, e, 1e5, 0.3).unwrap();
 //! let f = CreepForces { fx: -12_000.0, fy: 0.0, mz: 0.0 };
 //! let c = Creepage::new(1e-3, 0.0, 0.0).unwrap();
-//! let p = friction_power(&f, &c, 20.0, 1e-4).unwrap();
+//! let p = friction_power(&contact, &f, &c, 20.0);
 //! assert!((p.power - 240.0).abs() < 1e-9); // 12 kN * 1e-3 * 20 m/s
 //! assert!((p.per_distance - 12.0).abs() < 1e-12); // J/m
 //! ```
 
+use crate::contact::Contact;
 use crate::creepage::Creepage;
-use crate::error::{check_closed, check_positive_upto, InputError};
-use crate::hertz::SEMI_AXIS_RANGE;
 use crate::linear::CreepForces;
-use crate::material::check_shear_modulus;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
 
 /// Friction power of one contact.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -55,73 +55,62 @@ pub struct FrictionPower {
     pub specific: f64,
 }
 
-/// Friction power from any model's forces on the wheel `forces`, the
-/// creepages `creepage`, the rolling speed `speed` V [m/s] (0..=150) and the
-/// contact area `area` A [m^2] (0 < A <= 1; pi a b for an ellipse, see
-/// [`crate::hertz::ContactEllipse::area`]).
-///
-/// # Errors
-/// [`InputError::OutOfRange`] naming `speed`, `area` or the force component
-/// (`fx`, `fy`, `mz`) when not finite.
+/// Friction power from any model's forces on the wheel `forces` on
+/// `contact` (its area pi a b for the specific power), the creepages
+/// `creepage` and the rolling speed `speed` V [m/s] (in the range of
+/// [`crate::limits::SPEED`]).
 pub fn friction_power(
+    contact: &Contact,
     forces: &CreepForces,
     creepage: &Creepage,
     speed: f64,
-    area: f64,
-) -> Result<FrictionPower, InputError> {
-    let v = check_closed("speed", speed, 0.0, 150.0, "0 m/s <= V <= 150 m/s")?;
-    let a = check_positive_upto("area", area, 0.0, 1.0, "0 m^2 < A <= 1 m^2")?;
-    const F: &str = "finite, |F| <= 1e9 N";
-    let fx = check_closed("fx", forces.fx, -1e9, 1e9, F)?;
-    let fy = check_closed("fy", forces.fy, -1e9, 1e9, F)?;
-    let mz = check_closed("mz", forces.mz, -1e9, 1e9, "finite, |Mz| <= 1e9 N m")?;
-    let c = creepage.validated()?;
+) -> FrictionPower {
+    let c = creepage;
     // Work of the forces on the wheel on the rigid slip, per metre (seed 003 eq. 12, our sign).
-    let tgamma = -(fx * c.longitudinal + fy * c.lateral);
-    let per_distance = tgamma - mz * c.spin;
-    let power = per_distance * v;
-    Ok(FrictionPower {
+    let tgamma = -(forces.fx * c.longitudinal + forces.fy * c.lateral);
+    let per_distance = tgamma - forces.mz * c.spin;
+    let power = per_distance * speed;
+    FrictionPower {
         power,
         per_distance,
         per_distance_without_spin: tgamma,
-        specific: power / a, // seed 003 eq. 13
-    })
+        specific: power / contact.ellipse().area(), // seed 003 eq. 13
+    }
 }
 
 /// Seed 003's dimensionless friction powers `(P_af, P_afs)` from a power
-/// P \[W\]: P_af = P / (a^2 G V) (eq. 12) and P_afs = P / (pi a b G V) =
-/// P_af / (pi e_e) with e_e = b/a (eq. 13). Semi-axes a, b \[m\] in
-/// 1e-6..=1, G \[Pa\] in 1e6..=1e12, V [m/s] in 0 < V <= 150.
+/// P \[W\] on `contact` at the rolling speed V [m/s]: P_af = P / (a^2 G V)
+/// (eq. 12) and P_afs = P / (pi a b G V) = P_af / (pi e_e) with
+/// e_e = b/a (eq. 13); None unless V > 0 (both are per unit speed).
 ///
 /// ```
-/// let (paf, pafs) = railcontact::power::friction_power_dimensionless(
-///     1.0, 0.003, 0.0006, 8e10, 10.0).unwrap();
+/// use railcontact::{contact::Contact, hertz::ContactEllipse, material::Material};
+/// let e = ContactEllipse::new(0.003, 0.0006).unwrap();
+/// let c = Contact::new(Material::from_shear(8e10, 0.28).unwrap(), e, 1e4, 0.3).unwrap();
+/// let (paf, pafs) = railcontact::power::friction_power_dimensionless(&c, 1.0, 10.0).unwrap();
 /// assert!((pafs - paf / (std::f64::consts::PI * 0.2)).abs() < 1e-12 * paf);
+/// assert!(railcontact::power::friction_power_dimensionless(&c, 1.0, 0.0).is_none());
 /// ```
-///
-/// # Errors
-/// [`InputError::OutOfRange`] naming `power`, `a`, `b`, `shear_modulus` or
-/// `speed`.
-pub fn friction_power_dimensionless(
-    power: f64,
-    a: f64,
-    b: f64,
-    shear_modulus: f64,
-    speed: f64,
-) -> Result<(f64, f64), InputError> {
-    let p = check_closed("power", power, -1e12, 1e12, "finite, |P| <= 1e12 W")?;
-    let a = check_closed("a", a, 1e-6, 1.0, SEMI_AXIS_RANGE)?;
-    let b = check_closed("b", b, 1e-6, 1.0, SEMI_AXIS_RANGE)?;
-    let g = check_shear_modulus(shear_modulus)?;
-    let v = check_positive_upto("speed", speed, 0.0, 150.0, "0 m/s < V <= 150 m/s")?;
-    let paf = p / (a * a * g * v); // seed 003 eq. 12
-    let pafs = p / (PI * a * b * g * v); // seed 003 eq. 13
-    Ok((paf, pafs))
+pub fn friction_power_dimensionless(contact: &Contact, power: f64, speed: f64) -> Option<(f64, f64)> {
+    if !(speed > 0.0 && speed.is_finite() && power.is_finite()) {
+        return None;
+    }
+    let (a, b, g) = (contact.a(), contact.b(), contact.shear_modulus());
+    let paf = power / (a * a * g * speed); // seed 003 eq. 12
+    let pafs = power / (std::f64::consts::PI * a * b * g * speed); // seed 003 eq. 13
+    Some((paf, pafs))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hertz::ContactEllipse;
+    use crate::material::Material;
+
+    fn contact() -> Contact {
+        let e = ContactEllipse::new(0.006, 0.0053).unwrap();
+        Contact::new(Material::STEEL, e, 1e5, 0.3).unwrap()
+    }
 
     #[test]
     fn zero_creepage_dissipates_nothing() {
@@ -130,7 +119,7 @@ mod tests {
             fy: 3e3,
             mz: 10.0,
         };
-        let p = friction_power(&f, &Creepage::default(), 30.0, 1e-4).unwrap();
+        let p = friction_power(&contact(), &f, &Creepage::default(), 30.0);
         assert_eq!(p.power, 0.0);
         assert_eq!(p.specific, 0.0);
     }
@@ -143,21 +132,8 @@ mod tests {
             mz: 0.0,
         };
         let c = Creepage::new(1e-3, 0.0, 0.0).unwrap();
-        let p = friction_power(&f, &c, 0.0, 1e-4).unwrap();
+        let p = friction_power(&contact(), &f, &c, 0.0);
         assert_eq!(p.power, 0.0);
         assert_eq!(p.per_distance, 10.0);
-    }
-
-    #[test]
-    fn nan_force_is_rejected_naming_it() {
-        let f = CreepForces {
-            fx: 0.0,
-            fy: f64::NAN,
-            mz: 0.0,
-        };
-        let e = friction_power(&f, &Creepage::default(), 1.0, 1e-4).unwrap_err();
-        assert_eq!(e.field(), "fy");
-        let e = friction_power(&CreepForces::default(), &Creepage::default(), 1.0, 0.0);
-        assert_eq!(e.unwrap_err().field(), "area");
     }
 }

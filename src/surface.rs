@@ -83,8 +83,8 @@
 
 use crate::elliptic::carlson_rd;
 use crate::error::{check_closed, out_of_range, InputError};
-use crate::hertz::{check_normal_load, ContactEllipse};
-use crate::material::POISSON_RANGE;
+use crate::hertz::ContactEllipse;
+use crate::limits;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -174,9 +174,10 @@ fn validate(
     nu: f64,
 ) -> Result<Loaded, InputError> {
     let e = ContactEllipse::new(ellipse.a, ellipse.b)?;
-    let n = check_normal_load(normal_load)?;
-    let mu = check_closed("friction", friction, -2.0, 2.0, FRICTION_RANGE)?;
-    let nu = check_closed("poisson_ratio", nu, 0.0, 0.5, POISSON_RANGE)?;
+    let n = limits::NORMAL_LOAD.check(normal_load)?;
+    let mu_max = limits::FRICTION.max;
+    let mu = check_closed("friction", friction, -mu_max, mu_max, FRICTION_RANGE)?;
+    let nu = limits::POISSON_RATIO.check(nu)?;
     Ok(Loaded {
         a: e.a,
         b: e.b,

@@ -1,16 +1,15 @@
 //! Saturation curves: F / (mu N) of every model against one creepage, for
 //! the page's chart and the CLI's `sweep` (CSV).
 
-use crate::case::{Case, Prepared};
-use crate::creepage::{Creepage, CREEPAGE_RANGE, SPIN_RANGE};
-use crate::error::{check_closed, InputError};
+use crate::case::{Case, Problem};
+use crate::creepage::Creepage;
+use crate::error::InputError;
 use crate::fastsim::{fastsim_curve, FastsimSolver};
-use crate::laws::{creep_force_law, ALL_LAWS};
+use crate::laws::creep_force_law;
+use crate::limits::{self, Limit};
 use crate::linear::creep_force_linear;
+use crate::model::{self, ModelKind};
 use serde::{Deserialize, Serialize};
-
-/// Largest number of points of one curve.
-pub const MAX_POINTS: usize = 2000;
 
 /// Which creepage the curve runs along.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -140,27 +139,33 @@ pub fn curve_value(direction: SweepDirection, fx: f64, fy: f64, t: f64, mu_n: f6
     v + 0.0
 }
 
-/// Checks a sweep against the case it runs on.
+/// The range of a sweep's ends, as a [`Limit`] naming `field`.
+fn end_limit(direction: SweepDirection, field: &'static str) -> Limit {
+    let base = match direction {
+        SweepDirection::Longitudinal => limits::LONGITUDINAL_CREEPAGE,
+        SweepDirection::Lateral => limits::LATERAL_CREEPAGE,
+        SweepDirection::Spin => limits::SPIN_CREEPAGE,
+        SweepDirection::Combined => Limit {
+            symbol: "factor",
+            unit: "",
+            min: -1e3,
+            max: 1e3,
+            ..limits::SPIN_CREEPAGE
+        },
+    };
+    Limit { field, ..base }
+}
+
+/// Checks a sweep against the creepage of the case it runs on.
 ///
 /// # Errors
 /// [`InputError::OutOfRange`] naming `sweep.from`, `sweep.to` or
 /// `sweep.points`; [`InputError::Invalid`] naming `creepage` for a combined
 /// sweep of a zero creepage.
 pub fn check_sweep(spec: &SweepSpec, base: &Creepage) -> Result<(), InputError> {
-    let (lo, hi, range) = match spec.direction {
-        SweepDirection::Longitudinal | SweepDirection::Lateral => (-1.0, 1.0, CREEPAGE_RANGE),
-        SweepDirection::Spin => (-1000.0, 1000.0, SPIN_RANGE),
-        SweepDirection::Combined => (-1e3, 1e3, "-1000 <= factor <= 1000"),
-    };
-    check_closed("from", spec.from, lo, hi, range).map_err(|e| e.within("sweep"))?;
-    check_closed("to", spec.to, lo, hi, range).map_err(|e| e.within("sweep"))?;
-    if !(2..=MAX_POINTS).contains(&spec.points) {
-        return Err(InputError::OutOfRange {
-            field: "sweep.points".into(),
-            value: spec.points as f64,
-            allowed: "2 <= points <= 2000".into(),
-        });
-    }
+    end_limit(spec.direction, "sweep.from").check(spec.from)?;
+    end_limit(spec.direction, "sweep.to").check(spec.to)?;
+    limits::SWEEP_POINTS.check_count(spec.points)?;
     if spec.direction == SweepDirection::Combined {
         if base.longitudinal == 0.0 && base.lateral == 0.0 && base.spin == 0.0 {
             return Err(InputError::Invalid {
@@ -168,82 +173,92 @@ pub fn check_sweep(spec: &SweepSpec, base: &Creepage) -> Result<(), InputError> 
                 message: "a combined sweep scales the case's creepage, which is zero".into(),
             });
         }
-        for t in [spec.from, spec.to] {
-            creepage_at(spec.direction, base, t)
-                .validated()
-                .map_err(|e| e.within("sweep.combined"))?;
+        for (t, field) in [(spec.from, "sweep.from"), (spec.to, "sweep.to")] {
+            if creepage_at(spec.direction, base, t).validated().is_err() {
+                return Err(InputError::OutOfRange {
+                    field: field.into(),
+                    value: t,
+                    allowed: "a factor keeping -1 <= xi, eta <= 1 and |phi| <= 1000 rad/m".into(),
+                });
+            }
         }
     }
     Ok(())
+}
+
+/// The sweep values: `points` from `from` to `to`.
+pub fn sweep_values(spec: &SweepSpec) -> Vec<f64> {
+    let n = spec.points.max(2);
+    (0..n)
+        .map(|i| spec.from + (spec.to - spec.from) * i as f64 / (n - 1) as f64)
+        .collect()
 }
 
 /// The saturation curves of linear theory, every law and FASTSIM (on the
 /// case's grid) for `case`.
 ///
 /// # Errors
-/// Any error of [`Case::prepare`] or [`check_sweep`].
+/// Any error of [`Case::resolve`] or [`check_sweep`].
 pub fn saturation_curves(case: &Case, spec: &SweepSpec) -> Result<Curves, InputError> {
-    let p = case.prepare()?;
-    check_sweep(spec, &p.creepage)?;
-    saturation_curves_prepared(&p, spec, &mut FastsimSolver::new())
+    curves(&case.resolve()?, spec, &mut FastsimSolver::new())
 }
 
-/// As [`saturation_curves`] for inputs already validated (the sweep too),
-/// reusing a FASTSIM workspace.
+/// As [`saturation_curves`] for a validated problem, reusing a FASTSIM
+/// workspace.
 ///
 /// # Errors
-/// A law's or FASTSIM's error (none for validated inputs).
-pub fn saturation_curves_prepared(
-    p: &Prepared,
+/// [`check_sweep`]'s.
+pub fn curves(
+    problem: &Problem,
     spec: &SweepSpec,
     solver: &mut FastsimSolver,
 ) -> Result<Curves, InputError> {
-    let n = spec.points;
-    let x: Vec<f64> = (0..n)
-        .map(|i| spec.from + (spec.to - spec.from) * i as f64 / (n - 1) as f64)
-        .collect();
-    let mu_n = p.friction * p.normal_load;
-    let mut series = Vec::with_capacity(ALL_LAWS.len() + 1);
-    series.push(Series {
-        name: "linear".into(),
-        label: "Kalker linear theory".into(),
-        values: x
-            .iter()
-            .map(|&t| {
-                let c = creepage_at(spec.direction, &p.creepage, t);
-                let f = creep_force_linear(p.material.shear_modulus, &p.ellipse, &p.kalker, &c);
-                curve_value(spec.direction, f.fx, f.fy, t, mu_n)
-            })
-            .collect(),
-    });
-    for law in ALL_LAWS {
-        let values = x
-            .iter()
-            .map(|&t| {
-                let c = creepage_at(spec.direction, &p.creepage, t);
-                creep_force_law(law, &p.law_input(c), &p.laws)
-                    .map(|f| curve_value(spec.direction, f.fx, f.fy, t, mu_n))
-            })
-            .collect::<Result<Vec<f64>, InputError>>()?;
+    let base = problem.creepage();
+    check_sweep(spec, base)?;
+    let contact = problem.contact();
+    let x = sweep_values(spec);
+    let mu_n = contact.mu_n();
+    let mut series = Vec::with_capacity(model::MODELS.len());
+    for m in &model::MODELS {
+        let values = match m.kind {
+            ModelKind::Linear => x
+                .iter()
+                .map(|&t| {
+                    let f = creep_force_linear(contact, &creepage_at(spec.direction, base, t));
+                    curve_value(spec.direction, f.fx, f.fy, t, mu_n)
+                })
+                .collect(),
+            ModelKind::Law(law) => x
+                .iter()
+                .map(|&t| {
+                    let c = creepage_at(spec.direction, base, t);
+                    creep_force_law(law, contact, &c, problem.speed(), problem.laws())
+                        .map(|f| curve_value(spec.direction, f.fx, f.fy, t, mu_n))
+                })
+                .collect::<Result<Vec<f64>, InputError>>()?,
+            // FASTSIM: the curve scales a unit creepage in the swept
+            // direction (or the case's creepage for a combined sweep) by
+            // each x.
+            ModelKind::Fastsim => {
+                let unit = creepage_at(spec.direction, base, 1.0);
+                fastsim_curve(solver, contact, &unit, problem.fastsim(), &x)?
+                    .iter()
+                    .zip(&x)
+                    .map(|(pt, &t)| {
+                        curve_value(spec.direction, pt.result.fx, pt.result.fy, t, mu_n)
+                    })
+                    .collect()
+            }
+            // The exact theory's curve is computed point by point on
+            // request (the page's worker), not here.
+            ModelKind::Exact => continue,
+        };
         series.push(Series {
-            name: law.name().into(),
-            label: law.label().into(),
+            name: m.key.into(),
+            label: m.label.into(),
             values,
         });
     }
-    // FASTSIM: the curve scales a unit creepage in the swept direction (or
-    // the case's creepage for a combined sweep) by each x.
-    let unit = creepage_at(spec.direction, &p.creepage, 1.0);
-    let points = fastsim_curve(solver, &p.fastsim_input(unit), &p.fastsim, &x)?;
-    series.push(Series {
-        name: "fastsim".into(),
-        label: "FASTSIM (Kalker 1982)".into(),
-        values: points
-            .iter()
-            .zip(&x)
-            .map(|(pt, &t)| curve_value(spec.direction, pt.result.fx, pt.result.fy, t, mu_n))
-            .collect(),
-    });
     Ok(Curves {
         direction: spec.direction,
         x,
@@ -275,7 +290,7 @@ mod tests {
             points: 101,
         };
         let c = saturation_curves(&case(), &spec).unwrap();
-        assert_eq!(c.series.len(), ALL_LAWS.len() + 2);
+        assert_eq!(c.series.len(), crate::laws::ALL_LAWS.len() + 2);
         let lin = &c.series[0];
         for s in &c.series {
             assert_eq!(s.values[0], 0.0, "{}", s.name);
@@ -359,7 +374,7 @@ mod tests {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 6);
         assert!(lines[0].starts_with("spin_rad_per_m,linear,vermeulen_johnson"));
-        assert_eq!(lines[1].split(',').count(), ALL_LAWS.len() + 3);
+        assert_eq!(lines[1].split(',').count(), crate::laws::ALL_LAWS.len() + 3);
         assert!(lines[0].ends_with(",fastsim"));
     }
 }

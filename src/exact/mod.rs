@@ -333,22 +333,19 @@
 //! # Example
 //!
 //! ```
+//! use railcontact::contact::Contact;
 //! use railcontact::creepage::Creepage;
-//! use railcontact::exact::{ExactInput, ExactOptions, ExactSolver};
+//! use railcontact::exact::{ExactOptions, ExactSolver};
 //! use railcontact::hertz::ContactEllipse;
+//! use railcontact::material::Material;
 //!
-//! let input = ExactInput {
-//!     shear_modulus: 8.2e10,
-//!     poisson_ratio: 0.25,
-//!     ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-//!     normal_load: 1e5,
-//!     friction: 0.3,
-//!     creepage: Creepage::new(1e-5, 0.0, 0.0).unwrap(),
-//! };
+//! let m = Material::from_shear(8.2e10, 0.25).unwrap();
+//! let contact = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();
+//! let creepage = Creepage::new(1e-5, 0.0, 0.0).unwrap();
 //! // The tolerance is relative to mu p0: tighten it for creepages this
 //! // small (tractions near 1e-3 mu p0).
 //! let options = ExactOptions { n: 20, tolerance: 1e-10, ..ExactOptions::default() };
-//! let r = ExactSolver::new().solve(&input, &options).unwrap();
+//! let r = ExactSolver::new().solve(&contact, &creepage, &options).unwrap();
 //! assert!(r.converged && r.slip_fraction == 0.0);
 //! // Linear theory: Fx = -G c^2 c11 xi = -121.6 N (c11 = 4.12); the
 //! // 20 x 20 grid is 1.8 % below (see "Measured accuracy").
@@ -359,34 +356,20 @@
 mod influence;
 mod solver;
 
+use crate::contact::Contact;
 use crate::creepage::Creepage;
-use crate::error::{check_closed, check_positive_upto, out_of_range, InputError};
-use crate::hertz::{check_normal_load, ContactEllipse};
+use crate::error::InputError;
+use crate::limits;
 use crate::linear::CreepForces;
-use crate::material::check_shear_modulus;
-use crate::material::POISSON_RANGE;
+use crate::map::ElementMap;
 use influence::RollingKernel;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
-
-/// Smallest grid size n.
-pub const MIN_N: usize = 2;
-/// Largest grid size n.
-pub const MAX_N: usize = 120;
-/// Allowed range of n in words.
-pub const N_RANGE: &str = "2 <= n <= 120";
-/// Allowed range of max_iterations in words.
-pub const MAX_ITERATIONS_RANGE: &str = "1 <= max_iterations <= 100000";
-/// Allowed range of the tolerance in words.
-pub const TOLERANCE_RANGE: &str = "1e-15 <= tolerance <= 0.1";
 /// Grids with at least this many elements per side start from the
 /// solution on the n/2 grid (nested iteration, see
 /// [`ExactSolver::solve`]).
 pub const NESTED_MIN_N: usize = 16;
 /// Loosest tolerance of the coarse solve of the warm start [-].
 pub const NESTED_TOLERANCE: f64 = 1e-3;
-/// Allowed range of the friction coefficient in words.
-pub const FRICTION_RANGE: &str = "0 < mu <= 2";
 
 /// Discretisation of the material derivative of the displacement along
 /// the particle path (module docs, "The discretisation").
@@ -431,8 +414,8 @@ pub struct ExactOptions {
 impl Default for ExactOptions {
     fn default() -> Self {
         ExactOptions {
-            n: 40,
-            max_iterations: 500,
+            n: limits::EXACT_N.default_count(),
+            max_iterations: limits::EXACT_MAX_ITERATIONS.default_count(),
             tolerance: 1e-5,
             scheme: ExactScheme::SecondOrder,
         }
@@ -446,60 +429,10 @@ impl ExactOptions {
     /// [`InputError::OutOfRange`] naming `exact.n`, `exact.max_iterations`
     /// or `exact.tolerance`.
     pub fn validated(self) -> Result<Self, InputError> {
-        if !(MIN_N..=MAX_N).contains(&self.n) {
-            return Err(out_of_range("n", self.n as f64, N_RANGE).within("exact"));
-        }
-        if !(1..=100_000).contains(&self.max_iterations) {
-            return Err(out_of_range(
-                "max_iterations",
-                self.max_iterations as f64,
-                MAX_ITERATIONS_RANGE,
-            )
-            .within("exact"));
-        }
-        check_closed("tolerance", self.tolerance, 1e-15, 0.1, TOLERANCE_RANGE)
-            .map_err(|e| e.within("exact"))?;
+        limits::EXACT_N.check_count(self.n)?;
+        limits::EXACT_MAX_ITERATIONS.check_count(self.max_iterations)?;
+        limits::EXACT_TOLERANCE.check(self.tolerance)?;
         Ok(self)
-    }
-}
-
-/// The physical inputs of one exact solve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ExactInput {
-    /// Shear modulus G \[Pa\], 1e6..=1e12 (both bodies).
-    pub shear_modulus: f64,
-    /// Poisson's ratio nu [-], 0..=0.5 (both bodies).
-    pub poisson_ratio: f64,
-    /// The Hertz contact ellipse (a along rolling, b lateral) \[m\].
-    pub ellipse: ContactEllipse,
-    /// Normal load N \[N\], 1e-3..=1e7.
-    pub normal_load: f64,
-    /// Friction coefficient mu [-], 0 < mu <= 2.
-    pub friction: f64,
-    /// Creepages at the contact centre (xi, eta [-] in -1..1; phi [rad/m]
-    /// in -1000..1000).
-    pub creepage: Creepage,
-}
-
-impl ExactInput {
-    /// Checks every field.
-    ///
-    /// # Errors
-    /// [`InputError::OutOfRange`] naming `material.shear_modulus`,
-    /// `material.poisson_ratio`, `contact.a`, `contact.b`, `normal_load`,
-    /// `friction` or `creepage.longitudinal` (lateral, spin); NaN and
-    /// infinities included.
-    pub fn validate(&self) -> Result<(), InputError> {
-        check_shear_modulus(self.shear_modulus).map_err(|e| e.within("material"))?;
-        check_closed("poisson_ratio", self.poisson_ratio, 0.0, 0.5, POISSON_RANGE)
-            .map_err(|e| e.within("material"))?;
-        ContactEllipse::new(self.ellipse.a, self.ellipse.b).map_err(|e| e.within("contact"))?;
-        check_normal_load(self.normal_load)?;
-        check_positive_upto("friction", self.friction, 0.0, 2.0, FRICTION_RANGE)?;
-        self.creepage
-            .validated()
-            .map_err(|e| e.within("creepage"))?;
-        Ok(())
     }
 }
 
@@ -571,9 +504,6 @@ pub struct ExactSolver {
     b: f64,
     dx: f64,
     dy: f64,
-    peak_pressure: f64,
-    friction: f64,
-    slip_fraction: f64,
     // Grid arrays (n x n, jy n + ix).
     lo: Vec<usize>,
     hi: Vec<usize>,
@@ -591,117 +521,9 @@ pub struct ExactSolver {
     gsx: Vec<f64>,
     gsy: Vec<f64>,
     gslip: Vec<u8>,
-    // Map arrays (active elements only, rows from y = -b, each from the
-    // leading edge).
-    x: Vec<f64>,
-    y: Vec<f64>,
-    mdx: Vec<f64>,
-    mdy: Vec<f64>,
-    pressure: Vec<f64>,
-    px: Vec<f64>,
-    py: Vec<f64>,
-    slip: Vec<u8>,
-    sx: Vec<f64>,
-    sy: Vec<f64>,
-}
-
-/// A read-only view of the last solve's element map (all slices have the
-/// length of the active element count; empty before the first solve).
-#[derive(Debug, Clone, Copy)]
-pub struct ExactMap<'a> {
-    /// Grid size n (elements per side of the bounding rectangle).
-    pub n: usize,
-    /// Semi-axis along rolling a \[m\].
-    pub a: f64,
-    /// Lateral semi-axis b \[m\].
-    pub b: f64,
-    /// Friction coefficient mu [-].
-    pub friction: f64,
-    /// Peak of the (scaled) Hertz pressure \[Pa\].
-    pub peak_pressure: f64,
-    /// Slipping share of the area [-].
-    pub slip_fraction: f64,
-    /// Element centre x \[m\].
-    pub x: &'a [f64],
-    /// Element centre y \[m\].
-    pub y: &'a [f64],
-    /// Element length dx = 2a/n \[m\].
-    pub dx: &'a [f64],
-    /// Element width dy = 2b/n \[m\].
-    pub dy: &'a [f64],
-    /// Pressure p_n at the centre \[Pa\].
-    pub pressure: &'a [f64],
-    /// Traction on the wheel p_x \[Pa\].
-    pub px: &'a [f64],
-    /// Traction on the wheel p_y \[Pa\].
-    pub py: &'a [f64],
-    /// 1 where the element slips, 0 in adhesion.
-    pub slipping: &'a [u8],
-    /// Slip s_x per unit rolling speed [-].
-    pub sx: &'a [f64],
-    /// Slip s_y per unit rolling speed [-].
-    pub sy: &'a [f64],
-}
-
-impl<'a> ExactMap<'a> {
-    /// The map as CSV, one line per active element: centre x, y \[m\], size
-    /// dx, dy \[m\], pressure \[Pa\], traction px, py \[Pa\], slipping (0/1),
-    /// slip per unit rolling speed sx, sy [-] (the columns of
-    /// [`crate::fastsim::FastsimMap::to_csv`]).
-    pub fn to_csv(&self) -> String {
-        self.as_fastsim_map().to_csv()
-    }
-
-    /// The same elements as a [`crate::fastsim::FastsimMap`] (the two maps
-    /// carry the same per-element data), so that one CSV writer and one
-    /// drawing serve both models.
-    pub fn as_fastsim_map(&self) -> crate::fastsim::FastsimMap<'a> {
-        crate::fastsim::FastsimMap {
-            nx: self.n,
-            ny: self.n,
-            a: self.a,
-            b: self.b,
-            friction: self.friction,
-            peak_pressure: self.peak_pressure,
-            slip_fraction: self.slip_fraction,
-            x: self.x,
-            y: self.y,
-            dx: self.dx,
-            dy: self.dy,
-            pressure: self.pressure,
-            px: self.px,
-            py: self.py,
-            slip: self.slipping,
-            sx: self.sx,
-            sy: self.sy,
-        }
-    }
-
-    /// Index (into the slices) of the active element whose rectangle holds
-    /// the point (x, y) \[m\], if any.
-    pub fn element_at(&self, x: f64, y: f64) -> Option<usize> {
-        if self.x.is_empty() || !(x.is_finite() && y.is_finite()) {
-            return None;
-        }
-        let dx = self.dx[0];
-        let dy = self.dy[0];
-        // x = a - (ix + 1/2) dx, y = -b + (jy + 1/2) dy.
-        let ix = ((self.a - x) / dx).floor();
-        let jy = ((y + self.b) / dy).floor();
-        let nf = self.n as f64;
-        if !(0.0..nf).contains(&ix) || !(0.0..nf).contains(&jy) {
-            return None;
-        }
-        // Centre of the grid cell holding (x, y).
-        let xc = self.a - (ix + 0.5) * dx;
-        let yc = -self.b + (jy + 0.5) * dy;
-        // Elements are stored row by row (y increasing), each row from
-        // the leading edge (x decreasing): two binary searches.
-        let row = self.y.partition_point(|&v| v < yc - 0.25 * dy);
-        let end = row + self.y[row..].partition_point(|&v| v < yc + 0.25 * dy);
-        let k = row + self.x[row..end].partition_point(|&v| v > xc + 0.25 * dx);
-        (k < end && (self.x[k] - xc).abs() < 0.25 * dx).then_some(k)
-    }
+    /// The element map (active elements only, rows from y = -b, each
+    /// from the leading edge).
+    map: ElementMap,
 }
 
 impl ExactSolver {
@@ -712,17 +534,17 @@ impl ExactSolver {
 
     /// Builds the grid geometry and pressure when n, the ellipse or the
     /// load changed.
-    fn prepare(&mut self, input: &ExactInput, n: usize) {
+    fn prepare(&mut self, contact: &Contact, n: usize) {
         let key = GeometryKey {
             n,
-            a: input.ellipse.a,
-            b: input.ellipse.b,
-            normal_load: input.normal_load,
+            a: contact.a(),
+            b: contact.b(),
+            normal_load: contact.normal_load(),
         };
         if self.key == Some(key) {
             return;
         }
-        let (a, b) = (input.ellipse.a, input.ellipse.b);
+        let (a, b) = (contact.a(), contact.b());
         let (dx, dy) = (2.0 * a / n as f64, 2.0 * b / n as f64);
         let nn = n * n;
         for v in [
@@ -746,17 +568,8 @@ impl ExactSolver {
         self.grid_index.resize(nn, u32::MAX);
         self.lo.clear();
         self.hi.clear();
-        for v in [
-            &mut self.x,
-            &mut self.y,
-            &mut self.pressure,
-            &mut self.mdx,
-            &mut self.mdy,
-        ] {
-            v.clear();
-        }
-        // Hertz p0 = 3N/(2 pi a b) (Johnson 1985, eq. 4.37).
-        let p0 = 1.5 * input.normal_load / (PI * a * b);
+        self.map.reset("exact", n, n, a, b);
+        let p0 = contact.max_pressure();
         let mut load = 0.0;
         for jy in 0..n {
             // Centres in units of the semi-axes, exactly antisymmetric.
@@ -771,10 +584,8 @@ impl ExactSolver {
                     let p = p0 * h.sqrt();
                     let e = jy * n + ix;
                     self.grid_pressure[e] = p;
-                    self.grid_index[e] = self.x.len() as u32;
-                    self.x.push(a * tx);
-                    self.y.push(b * ty);
-                    self.pressure.push(p);
+                    self.grid_index[e] = self.map.len() as u32;
+                    self.map.push_element(a * tx, b * ty, dx, dy, p);
                     load += p * dx * dy;
                 }
             }
@@ -787,27 +598,18 @@ impl ExactSolver {
         }
         // Scale so that the element pressures carry N exactly.
         let scale = if load > 0.0 {
-            input.normal_load / load
+            contact.normal_load() / load
         } else {
             1.0
         };
         for p in self
             .grid_pressure
             .iter_mut()
-            .chain(self.pressure.iter_mut())
+            .chain(self.map.pressure.iter_mut())
         {
             *p *= scale;
         }
-        let m = self.x.len();
-        self.mdx.resize(m, dx);
-        self.mdy.resize(m, dy);
-        for v in [&mut self.px, &mut self.py, &mut self.sx, &mut self.sy] {
-            v.clear();
-            v.resize(m, 0.0);
-        }
-        self.slip.clear();
-        self.slip.resize(m, 0);
-        self.peak_pressure = p0 * scale;
+        self.map.peak_pressure = p0 * scale;
         self.n = n;
         self.a = a;
         self.b = b;
@@ -820,35 +622,41 @@ impl ExactSolver {
     ///
     /// # Errors
     /// [`InputError::OutOfRange`] for a bad option (`exact.n`,
-    /// `exact.max_iterations`, `exact.tolerance`) or input (see
-    /// [`ExactInput::validate`]); the workspace then keeps the previous
+    /// `exact.max_iterations`, `exact.tolerance`; the contact and creepage
+    /// are valid by construction); the workspace then keeps the previous
     /// map.
     pub fn solve(
         &mut self,
-        input: &ExactInput,
+        contact: &Contact,
+        creepage: &Creepage,
         options: &ExactOptions,
     ) -> Result<ExactResult, InputError> {
         let options = options.validated()?;
-        input.validate()?;
-        Ok(self.solve_valid(input, &options))
+        Ok(self.solve_valid(contact, creepage, &options))
     }
 
-    fn solve_valid(&mut self, input: &ExactInput, options: &ExactOptions) -> ExactResult {
+    /// [`ExactSolver::solve`] for options already validated.
+    pub(crate) fn solve_valid(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &ExactOptions,
+    ) -> ExactResult {
         let n = options.n;
-        self.prepare(input, n);
+        self.prepare(contact, n);
         self.kernel.prepare(
             n,
-            input.ellipse.b / input.ellipse.a,
-            input.poisson_ratio,
+            contact.b() / contact.a(),
+            contact.poisson_ratio(),
             options.scheme == ExactScheme::SecondOrder,
         );
-        let g_mod = input.shear_modulus;
-        let mu = input.friction;
+        let g_mod = contact.shear_modulus();
+        let mu = contact.friction();
         let Creepage {
             longitudinal: xi,
             lateral: eta,
             spin: phi,
-        } = input.creepage;
+        } = *creepage;
         let (a, b, dx, dy) = (self.a, self.b, self.dx, self.dy);
         // CONTACT evaluates the spin term of the rigid slip dx/6 towards
         // the leading edge in steady rolling (its `facphi`, CONTACT user
@@ -878,9 +686,9 @@ impl ExactSolver {
         }
         let warm = n >= NESTED_MIN_N;
         if warm {
-            self.warm_start_from_coarse(input, options);
+            self.warm_start_from_coarse(contact, creepage, options);
         }
-        let p0 = 1.5 * input.normal_load / (PI * a * b);
+        let p0 = contact.max_pressure();
         let scale = mu * p0 / g_mod;
         let second = options.scheme == ExactScheme::SecondOrder;
         let passes = if second { 1 + DEFECT_PASSES } else { 1 };
@@ -941,22 +749,22 @@ impl ExactSolver {
             }
             let k = k as usize;
             let (px, py) = (g_mod * self.qx[e], g_mod * self.qy[e]);
-            let (x, y) = (self.x[k], self.y[k]);
+            let (x, y) = (self.map.x[k], self.map.y[k]);
             fx += px * da;
             fy += py * da;
             mz += (x * py - y * px) * da;
             power += (px * self.gsx[e] + py * self.gsy[e]).abs() * da;
             slipping += self.gslip[e] as usize;
-            self.px[k] = px;
-            self.py[k] = py;
-            self.sx[k] = self.gsx[e];
-            self.sy[k] = self.gsy[e];
-            self.slip[k] = self.gslip[e];
+            self.map.px[k] = px;
+            self.map.py[k] = py;
+            self.map.sx[k] = self.gsx[e];
+            self.map.sy[k] = self.gsy[e];
+            self.map.slip[k] = self.gslip[e];
         }
-        let active = self.x.len().max(1);
+        let active = self.map.len().max(1);
         let slip_fraction = (slipping as f64 / active as f64).clamp(0.0, 1.0);
-        self.friction = mu;
-        self.slip_fraction = slip_fraction;
+        self.map.friction = mu;
+        self.map.slip_fraction = slip_fraction;
         ExactResult {
             fx,
             fy,
@@ -999,7 +807,12 @@ impl ExactSolver {
         (&self.kernel, grid)
     }
 
-    fn warm_start_from_coarse(&mut self, input: &ExactInput, options: &ExactOptions) {
+    fn warm_start_from_coarse(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &ExactOptions,
+    ) {
         let n = self.n;
         let nc = n / 2;
         let coarse_options = ExactOptions {
@@ -1009,7 +822,7 @@ impl ExactSolver {
             ..*options
         };
         let coarse = self.coarse.get_or_insert_with(Box::default);
-        coarse.solve_valid(input, &coarse_options);
+        coarse.solve_valid(contact, creepage, &coarse_options);
         let (a, b) = (self.a, self.b);
         let (dxc, dyc) = (coarse.dx, coarse.dy);
         for jy in 0..n {
@@ -1030,36 +843,19 @@ impl ExactSolver {
         }
     }
 
-    /// The element map of the last solve.
-    pub fn map(&self) -> ExactMap<'_> {
-        ExactMap {
-            n: self.n,
-            a: self.a,
-            b: self.b,
-            friction: self.friction,
-            peak_pressure: self.peak_pressure,
-            slip_fraction: self.slip_fraction,
-            x: &self.x,
-            y: &self.y,
-            dx: &self.mdx,
-            dy: &self.mdy,
-            pressure: &self.pressure,
-            px: &self.px,
-            py: &self.py,
-            slipping: &self.slip,
-            sx: &self.sx,
-            sy: &self.sy,
-        }
+    /// The element map of the last solve (empty before the first).
+    pub fn map(&self) -> &ElementMap {
+        &self.map
     }
 
     /// Number of active elements of the last grid.
     pub fn len(&self) -> usize {
-        self.x.len()
+        self.map.len()
     }
 
     /// True before the first solve.
     pub fn is_empty(&self) -> bool {
-        self.x.is_empty()
+        self.map.is_empty()
     }
 }
 
@@ -1067,19 +863,20 @@ impl ExactSolver {
 mod tests {
     use super::*;
 
-    fn input(xi: f64, eta: f64, phi: f64) -> ExactInput {
-        ExactInput {
-            shear_modulus: 8.2e10,
-            poisson_ratio: 0.25,
-            ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-            normal_load: 1e5,
-            friction: 0.3,
-            creepage: Creepage {
-                longitudinal: xi,
-                lateral: eta,
-                spin: phi,
-            },
-        }
+    use crate::hertz::ContactEllipse;
+    use crate::material::Material;
+
+    fn contact_with(a: f64, b: f64, nu: f64) -> Contact {
+        let m = Material::from_shear(8.2e10, nu).unwrap();
+        Contact::new(m, ContactEllipse::new(a, b).unwrap(), 1e5, 0.3).unwrap()
+    }
+
+    fn contact() -> Contact {
+        contact_with(0.006, 0.006, 0.25)
+    }
+
+    fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+        Creepage::new(xi, eta, phi).unwrap()
     }
 
     #[test]
@@ -1089,33 +886,20 @@ mod tests {
                 n,
                 ..ExactOptions::default()
             };
-            let e = ExactSolver::new().solve(&input(1e-3, 0.0, 0.0), &o);
+            let e = ExactSolver::new().solve(&contact(), &creep(1e-3, 0.0, 0.0), &o);
             assert_eq!(e.unwrap_err().field(), "exact.n");
         }
     }
 
     #[test]
-    fn nan_inputs_are_errors_naming_the_field() {
-        let mut i = input(1e-3, 0.0, 0.0);
-        i.creepage.spin = f64::NAN;
-        let o = ExactOptions::default();
-        assert_eq!(
-            ExactSolver::new().solve(&i, &o).unwrap_err().field(),
-            "creepage.spin"
-        );
-        let mut i = input(1e-3, 0.0, 0.0);
-        i.poisson_ratio = f64::NAN;
-        assert_eq!(
-            ExactSolver::new().solve(&i, &o).unwrap_err().field(),
-            "material.poisson_ratio"
-        );
+    fn bad_options_are_errors_naming_the_field() {
         let o = ExactOptions {
             tolerance: f64::NAN,
             ..ExactOptions::default()
         };
         assert_eq!(
             ExactSolver::new()
-                .solve(&input(1e-3, 0.0, 0.0), &o)
+                .solve(&contact(), &creep(1e-3, 0.0, 0.0), &o)
                 .unwrap_err()
                 .field(),
             "exact.tolerance"
@@ -1126,7 +910,7 @@ mod tests {
         };
         assert_eq!(
             ExactSolver::new()
-                .solve(&input(1e-3, 0.0, 0.0), &o)
+                .solve(&contact(), &creep(1e-3, 0.0, 0.0), &o)
                 .unwrap_err()
                 .field(),
             "exact.max_iterations"
@@ -1140,7 +924,7 @@ mod tests {
             ..ExactOptions::default()
         };
         let r = ExactSolver::new()
-            .solve(&input(1e-3, 1e-3, 1.0), &o)
+            .solve(&contact(), &creep(1e-3, 1e-3, 1.0), &o)
             .unwrap();
         assert!(r.fx.is_finite() && r.fy.is_finite() && r.mz.is_finite());
         assert!(r.fx.hypot(r.fy) <= 0.3 * 1e5 * (1.0 + 1e-12));
@@ -1155,7 +939,7 @@ mod tests {
             ..Default::default()
         };
         let r = ExactSolver::new()
-            .solve(&input(2e-3, 0.0, 0.0), &o)
+            .solve(&contact(), &creep(2e-3, 0.0, 0.0), &o)
             .unwrap();
         assert!(!r.converged);
         assert_eq!(r.iterations, 1);
@@ -1173,15 +957,13 @@ mod tests {
             n: 30,
             ..ExactOptions::default()
         };
-        let i = input(1e-3, 5e-4, 0.3);
-        let mut other = input(-2e-3, 0.0, 0.0);
-        other.ellipse = ContactEllipse::new(0.008, 0.004).unwrap();
-        other.poisson_ratio = 0.5;
-        let first = s.solve(&i, &o20).unwrap();
-        s.solve(&other, &o30).unwrap();
-        s.solve(&other, &o20).unwrap();
-        assert_eq!(s.solve(&i, &o20).unwrap(), first);
-        assert_eq!(ExactSolver::new().solve(&i, &o20).unwrap(), first);
+        let (c, w) = (contact(), creep(1e-3, 5e-4, 0.3));
+        let (other, wo) = (contact_with(0.008, 0.004, 0.5), creep(-2e-3, 0.0, 0.0));
+        let first = s.solve(&c, &w, &o20).unwrap();
+        s.solve(&other, &wo, &o30).unwrap();
+        s.solve(&other, &wo, &o20).unwrap();
+        assert_eq!(s.solve(&c, &w, &o20).unwrap(), first);
+        assert_eq!(ExactSolver::new().solve(&c, &w, &o20).unwrap(), first);
     }
 
     #[test]
@@ -1191,7 +973,7 @@ mod tests {
             n: 8,
             ..ExactOptions::default()
         };
-        s.solve(&input(3e-3, 0.0, 0.0), &o).unwrap();
+        s.solve(&contact(), &creep(3e-3, 0.0, 0.0), &o).unwrap();
         let m = s.map();
         assert_eq!(m.x.len(), s.len());
         let k = m.element_at(0.0001, 0.0001).unwrap();

@@ -15,27 +15,11 @@
 //! assert!((saturation(2.0 / std::f64::consts::PI) - 0.5).abs() < 1e-15);
 //! ```
 
-use super::{saturate_without_spin, LawForces, LawInput};
-use crate::error::InputError;
 use std::f64::consts::FRAC_PI_2;
 
 /// `g(u) = (2/pi) arctan(pi u / 2)` for the reduced creepage `u >= 0`.
 pub fn saturation(u: f64) -> f64 {
     (FRAC_PI_2 * u).atan() / FRAC_PI_2
-}
-
-/// arctan-law creep forces \[N\], Kalker's signs, spin neglected.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_arctan(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(unchecked(input))
-}
-
-pub(crate) fn unchecked(input: &LawInput) -> LawForces {
-    saturate_without_spin(input, saturation)
 }
 
 #[cfg(test)]

@@ -16,27 +16,11 @@
 //! assert!((saturation(1.0) - (1.0 - (-1.0f64).exp())).abs() < 1e-15);
 //! ```
 
-use super::{saturate_without_spin, LawForces, LawInput};
-use crate::error::InputError;
 
 /// `g(u) = 1 - exp(-u)` for the reduced creepage `u >= 0` (computed as
 /// `-expm1(-u)`, accurate at small u).
 pub fn saturation(u: f64) -> f64 {
     -(-u).exp_m1()
-}
-
-/// Exponential-law creep forces \[N\], Kalker's signs, spin neglected.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_exponential(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(unchecked(input))
-}
-
-pub(crate) fn unchecked(input: &LawInput) -> LawForces {
-    saturate_without_spin(input, saturation)
 }
 
 #[cfg(test)]

@@ -35,21 +35,17 @@
 //! | Polach 2005 | [`polach`] | Polach's F_yS | as Polach 2000, falling friction |
 //!
 //! ```
+//! use railcontact::contact::Contact;
 //! use railcontact::creepage::Creepage;
 //! use railcontact::hertz::ContactEllipse;
-//! use railcontact::kalker::kalker_coefficients_tabulated;
-//! use railcontact::laws::{creep_force_law, Law, LawInput, LawParams};
+//! use railcontact::laws::{creep_force_law, Law, LawParams};
+//! use railcontact::material::Material;
 //!
-//! let input = LawInput {
-//!     shear_modulus: 8.2e10,
-//!     ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-//!     kalker: kalker_coefficients_tabulated(1.0, 0.25).unwrap(),
-//!     normal_load: 1e5,
-//!     friction: 0.3,
-//!     creepage: Creepage::new(1e-3, 0.0, 0.0).unwrap(),
-//!     speed: 30.0,
-//! };
-//! let f = creep_force_law(Law::VermeulenJohnson, &input, &LawParams::default()).unwrap();
+//! let m = Material::from_shear(8.2e10, 0.25).unwrap();
+//! let contact = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();
+//! let creepage = Creepage::new(1e-3, 0.0, 0.0).unwrap();
+//! let f = creep_force_law(Law::VermeulenJohnson, &contact, &creepage, 30.0, &LawParams::default())
+//!     .unwrap();
 //! // Linear force 12 162 N is u = 0.4054 mu N; u - u^2/3 + u^3/27 = 0.35309, braking.
 //! assert!((f.fx / 3e4 + 0.353_090_6).abs() < 1e-7);
 //! assert_eq!(f.fy, 0.0);
@@ -65,86 +61,22 @@ pub mod vermeulen_johnson;
 
 pub use polach::Polach2005Params;
 
+use crate::contact::Contact;
 use crate::creepage::Creepage;
-use crate::error::{check_closed, check_positive_upto, out_of_range, InputError};
-use crate::hertz::{check_normal_load, ContactEllipse};
-use crate::kalker::KalkerCoefficients;
-use crate::material::check_shear_modulus;
+use crate::error::InputError;
+use crate::model::law_model;
 use serde::{Deserialize, Serialize};
 
-/// Allowed range of the rolling speed in words.
-pub const SPEED_RANGE: &str = "0 <= V <= 200 m/s";
-/// Allowed range of the friction coefficient in words.
-pub const FRICTION_RANGE: &str = "0 < mu <= 2";
-/// Allowed range of c11 and c22 in words.
-pub const KALKER_DIAGONAL_RANGE: &str = "0 < c11, c22 <= 1e4";
-/// Allowed range of c23 in words.
-pub const KALKER_C23_RANGE: &str = "0 <= c23 <= 1e4";
-
-/// Everything a saturation law needs: one contact, one set of creepages.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct LawInput {
-    /// Shear modulus G \[Pa\], 1e6 <= G <= 1e12 (steel about 8.2e10).
-    pub shear_modulus: f64,
-    /// Contact ellipse: a along rolling, b lateral \[m\], each 1e-6..1.
-    pub ellipse: ContactEllipse,
-    /// Kalker's coefficients for the ellipse [-]: 0 < c11, c22 <= 1e4,
-    /// 0 <= c23 <= 1e4 (c33 is not used by any law here).
-    pub kalker: KalkerCoefficients,
-    /// Normal load N \[N\], 1e-3 <= N <= 1e7.
-    pub normal_load: f64,
-    /// Friction coefficient mu [-], 0 < mu <= 2. For Polach 2005 this is
-    /// mu0, the friction at zero slip velocity.
-    pub friction: f64,
-    /// Creepages xi, eta [-] in -1..1 and spin phi \[rad/m\] in -1000..1000.
-    pub creepage: Creepage,
-    /// Rolling speed V \[m/s\], 0 <= V <= 200; only Polach 2005 uses it, for
-    /// its slip velocity w = V sqrt(xi^2 + eta^2) (V = 0 gives mu = mu0).
-    pub speed: f64,
-}
-
-impl LawInput {
-    /// Checks every field against its documented range.
-    ///
-    /// # Errors
-    /// [`InputError::OutOfRange`] naming the field: `shear_modulus`,
-    /// `ellipse.a`, `ellipse.b`, `kalker.c11`, `kalker.c22`, `kalker.c23`,
-    /// `normal_load`, `friction`, `creepage.longitudinal`,
-    /// `creepage.lateral`, `creepage.spin` or `speed`. NaN and infinities
-    /// are out of range.
-    pub fn validate(&self) -> Result<(), InputError> {
-        check_shear_modulus(self.shear_modulus)?;
-        ContactEllipse::new(self.ellipse.a, self.ellipse.b).map_err(|e| e.within("ellipse"))?;
-        let k = &self.kalker;
-        check_positive_upto("kalker.c11", k.c11, 0.0, 1e4, KALKER_DIAGONAL_RANGE)?;
-        check_positive_upto("kalker.c22", k.c22, 0.0, 1e4, KALKER_DIAGONAL_RANGE)?;
-        check_closed("kalker.c23", k.c23, 0.0, 1e4, KALKER_C23_RANGE)?;
-        check_normal_load(self.normal_load)?;
-        check_positive_upto("friction", self.friction, 0.0, 2.0, FRICTION_RANGE)?;
-        self.creepage
-            .validated()
-            .map_err(|e| e.within("creepage"))?;
-        check_closed("speed", self.speed, 0.0, 200.0, SPEED_RANGE)?;
-        Ok(())
-    }
-
-    /// Kalker's linear-theory forces without and with spin,
-    /// `(Fx, Fy_creep, Fy_spin)` \[N\]: `-G c^2 c11 xi`, `-G c^2 c22 eta`,
-    /// `-G c^3 c23 phi` (seed 000 eq. 4.12 with Kalker's signs).
-    pub(crate) fn linear_parts(&self) -> (f64, f64, f64) {
-        let c = self.ellipse.c();
-        let gc2 = self.shear_modulus * c * c;
-        let Creepage {
-            longitudinal: xi,
-            lateral: eta,
-            spin: phi,
-        } = self.creepage;
-        (
-            -gc2 * self.kalker.c11 * xi,
-            -gc2 * self.kalker.c22 * eta,
-            -gc2 * c * self.kalker.c23 * phi,
-        )
-    }
+/// Kalker's linear-theory forces without and with spin,
+/// `(Fx, Fy_creep, Fy_spin)` \[N\]: `-G c^2 c11 xi`, `-G c^2 c22 eta`,
+/// `-G c^3 c23 phi` (seed 000 eq. 4.12 with Kalker's signs).
+pub(crate) fn linear_parts(contact: &Contact, creepage: &Creepage) -> (f64, f64, f64) {
+    let k = contact.stiffness();
+    (
+        -k.k11 * creepage.longitudinal,
+        -k.k22 * creepage.lateral,
+        -k.k23 * creepage.spin,
+    )
 }
 
 /// The saturation laws. The JSON key of each is [`Law::name`]
@@ -204,50 +136,17 @@ impl Law {
         }
     }
 
-    /// A human label for legends and tables.
+    /// A human label for legends and tables (from [`crate::model`]).
     pub fn label(&self) -> &'static str {
-        match self {
-            Law::VermeulenJohnson => "Vermeulen-Johnson",
-            Law::KalkerEmpirical => "Kalker empirical (not available)",
-            Law::ShenHedrickElkins => "Shen-Hedrick-Elkins",
-            Law::Exponential => "Exponential (Ohyama, CHOPAYA)",
-            Law::Tanh => "tanh",
-            Law::Arctan => "arctan",
-            Law::Polach2000 => "Polach 2000",
-            Law::Polach2005 => "Polach 2005",
-        }
+        law_model(*self).map_or("Kalker empirical (not available)", |m| m.label)
     }
 
-    /// The source the implementation follows (paper and equation).
+    /// The source the implementation follows (from [`crate::model`]).
     pub fn source(&self) -> &'static str {
-        match self {
-            Law::VermeulenJohnson => {
-                "Vermeulen & Johnson, J. Appl. Mech. 31 (1964) 338-340; as Handbook of Railway \
-                 Vehicle Dynamics (2006) eqs 4.23-4.24, with Kalker's c11, c22"
-            }
-            Law::KalkerEmpirical => {
-                "Handbook of Railway Vehicle Dynamics (2006) eq 4.25 (OCR-garbled; not implemented)"
-            }
-            Law::ShenHedrickElkins => {
-                "Shen, Hedrick & Elkins, 8th IAVSD Symposium (1983): Kalker linear forces with \
-                 spin, Johnson-Vermeulen cubic on the resultant"
-            }
-            Law::Exponential => {
-                "Ohyama; Ayasse-Chollet-Pascal (CHOPAYA): Handbook of Railway Vehicle Dynamics \
-                 (2006) eq 4.26"
-            }
-            Law::Tanh => "Handbook of Railway Vehicle Dynamics (2006) sec. 4.G.3 (heuristic tanh)",
-            Law::Arctan => {
-                "Handbook of Railway Vehicle Dynamics (2006) sec. 4.G.3 (heuristic arctan)"
-            }
-            Law::Polach2000 => {
-                "Polach, Veh. Syst. Dyn. Suppl. 33 (1999) 728-739 (the 2000 method): F, epsilon, \
-                 spin force F_yS"
-            }
-            Law::Polach2005 => {
-                "Polach, Wear 258 (2005) 992-1000: kA, kS, mu = mu0 [(1 - A) exp(-B w) + A]"
-            }
-        }
+        law_model(*self).map_or(
+            "Handbook of Railway Vehicle Dynamics (2006) eq 4.25 (OCR-garbled; not implemented)",
+            |m| m.source,
+        )
     }
 
     /// Whether [`creep_force_law`] evaluates this law (all but
@@ -292,37 +191,50 @@ impl LawParams {
     }
 }
 
-/// Saturated creep forces of `law` for `input`, with Kalker's signs.
+/// Saturated creep forces of `law` on `contact` at `creepage`, with
+/// Kalker's signs; `speed` \[m/s\] is the rolling speed (only Polach 2005
+/// uses it, for its slip velocity), `params` the laws' constants (assumed
+/// checked, [`LawParams::validate`]).
+///
+/// ```
+/// use railcontact::contact::Contact;
+/// use railcontact::creepage::Creepage;
+/// use railcontact::hertz::ContactEllipse;
+/// use railcontact::laws::{creep_force_law, Law, LawParams};
+/// use railcontact::material::Material;
+/// let m = Material::from_shear(8.2e10, 0.25).unwrap();
+/// let c = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();
+/// let f = creep_force_law(Law::Tanh, &c, &Creepage::new(1.0, 0.0, 0.0).unwrap(), 20.0,
+///     &LawParams::default()).unwrap();
+/// assert!((f.fx + 0.3 * 1e5).abs() < 1e-6); // full sliding: mu N
+/// ```
 ///
 /// # Errors
-/// - [`InputError::OutOfRange`] for any input out of its range (see
-///   [`LawInput::validate`], [`LawParams::validate`]);
-/// - [`InputError::Invalid`] with field `law` for
-///   [`Law::KalkerEmpirical`], which is not implemented.
+/// [`InputError::Invalid`] with field `law` for [`Law::KalkerEmpirical`],
+/// which is not implemented. Every other law is infallible and finite for
+/// finite creepages.
 pub fn creep_force_law(
     law: Law,
-    input: &LawInput,
+    contact: &Contact,
+    creepage: &Creepage,
+    speed: f64,
     params: &LawParams,
 ) -> Result<LawForces, InputError> {
-    input.validate()?;
-    params.validate()?;
-    let f = match law {
-        Law::VermeulenJohnson => vermeulen_johnson::unchecked(input),
+    let spin_free = |g: fn(f64) -> f64| saturate_without_spin(contact, creepage, g);
+    Ok(match law {
+        Law::VermeulenJohnson => spin_free(vermeulen_johnson::saturation),
         Law::KalkerEmpirical => return Err(kalker_empirical::not_available()),
-        Law::ShenHedrickElkins => shen_hedrick_elkins::unchecked(input),
-        Law::Exponential => exponential::unchecked(input),
-        Law::Tanh => tanh::unchecked(input),
-        Law::Arctan => arctan::unchecked(input),
-        Law::Polach2000 => polach::polach2000_unchecked(input),
-        Law::Polach2005 => polach::polach2005_unchecked(input, &params.polach2005),
-    };
-    if f.fx.is_finite() && f.fy.is_finite() {
-        Ok(f)
-    } else {
-        // Not reachable for validated input (every law is written to stay
-        // finite); kept so that no NaN can ever leave the module.
-        Err(out_of_range("creepage", f64::NAN, "a finite result"))
-    }
+        Law::ShenHedrickElkins => {
+            shen_hedrick_elkins::creep_force_shen_hedrick_elkins(contact, creepage)
+        }
+        Law::Exponential => spin_free(exponential::saturation),
+        Law::Tanh => spin_free(tanh::saturation),
+        Law::Arctan => spin_free(arctan::saturation),
+        Law::Polach2000 => polach::creep_force_polach2000(contact, creepage),
+        Law::Polach2005 => {
+            polach::creep_force_polach2005(contact, creepage, speed, &params.polach2005)
+        }
+    })
 }
 
 /// Saturates a linear-theory force vector `(lx, ly)` \[N\]: the magnitude
@@ -346,26 +258,24 @@ pub(crate) fn saturate_along(lx: f64, ly: f64, mu_n: f64, g: fn(f64) -> f64) -> 
 
 /// The spin-free laws: saturate the reduced creepages of Handbook eq. 4.23
 /// with `g` (the resultant of the reduced creepages, split in proportion).
-pub(crate) fn saturate_without_spin(input: &LawInput, g: fn(f64) -> f64) -> LawForces {
-    let (lx, ly, _) = input.linear_parts();
-    saturate_along(lx, ly, input.friction * input.normal_load, g)
+pub(crate) fn saturate_without_spin(
+    contact: &Contact,
+    creepage: &Creepage,
+    g: fn(f64) -> f64,
+) -> LawForces {
+    let (lx, ly, _) = linear_parts(contact, creepage);
+    saturate_along(lx, ly, contact.mu_n(), g)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kalker::kalker_coefficients_tabulated;
+    use crate::hertz::ContactEllipse;
+    use crate::material::Material;
 
-    fn input() -> LawInput {
-        LawInput {
-            shear_modulus: 8.2e10,
-            ellipse: ContactEllipse::new(0.006, 0.004).unwrap(),
-            kalker: kalker_coefficients_tabulated(0.7, 0.25).unwrap(),
-            normal_load: 8e4,
-            friction: 0.35,
-            creepage: Creepage::new(2e-3, -1e-3, 0.5).unwrap(),
-            speed: 20.0,
-        }
+    fn contact() -> Contact {
+        let m = Material::from_shear(8.2e10, 0.25).unwrap();
+        Contact::new(m, ContactEllipse::new(0.006, 0.004).unwrap(), 8e4, 0.35).unwrap()
     }
 
     #[test]
@@ -381,37 +291,12 @@ mod tests {
 
     #[test]
     fn kalker_empirical_is_a_typed_error_not_a_guess() {
-        let e = creep_force_law(Law::KalkerEmpirical, &input(), &LawParams::default()).unwrap_err();
+        let w = Creepage::new(2e-3, -1e-3, 0.5).unwrap();
+        let p = LawParams::default();
+        let e = creep_force_law(Law::KalkerEmpirical, &contact(), &w, 20.0, &p).unwrap_err();
         assert_eq!(e.field(), "law");
         assert!(!Law::KalkerEmpirical.is_implemented());
         assert!(ALL_LAWS.iter().all(|l| l.is_implemented()));
-    }
-
-    #[test]
-    fn bad_inputs_name_their_field() {
-        let mut i = input();
-        i.speed = -1.0;
-        assert_eq!(
-            creep_force_law(Law::Tanh, &i, &LawParams::default())
-                .unwrap_err()
-                .field(),
-            "speed"
-        );
-        let mut i = input();
-        i.friction = f64::NAN;
-        assert_eq!(i.validate().unwrap_err().field(), "friction");
-        let mut i = input();
-        i.creepage.spin = 1e4;
-        assert_eq!(i.validate().unwrap_err().field(), "creepage.spin");
-        let mut i = input();
-        i.ellipse.b = 0.0;
-        assert_eq!(i.validate().unwrap_err().field(), "ellipse.b");
-        let mut i = input();
-        i.kalker.c22 = 0.0;
-        assert_eq!(i.validate().unwrap_err().field(), "kalker.c22");
-        let mut i = input();
-        i.friction = 2.5;
-        assert_eq!(i.validate().unwrap_err().field(), "friction");
     }
 
     #[test]
@@ -428,5 +313,13 @@ mod tests {
         let p: LawParams = serde_json::from_str("{}").unwrap();
         assert_eq!(p.polach2005, Polach2005Params::DRY);
         assert!(serde_json::from_str::<LawParams>("{\"x\":1}").is_err());
+        let bad = LawParams {
+            polach2005: Polach2005Params {
+                k_s: 0.9,
+                k_a: 0.5,
+                ..Polach2005Params::DRY
+            },
+        };
+        assert_eq!(bad.validate().unwrap_err().field(), "laws.polach2005.k_s");
     }
 }

@@ -73,8 +73,11 @@
 //! assert_eq!(Polach2005Params::default(), Polach2005Params::DRY);
 //! ```
 
-use super::{LawForces, LawInput};
-use crate::error::{check_closed, check_positive_upto, out_of_range, InputError};
+use super::LawForces;
+use crate::contact::Contact;
+use crate::creepage::Creepage;
+use crate::error::InputError;
+use crate::limits;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
 
@@ -133,20 +136,21 @@ impl Polach2005Params {
     /// Checks the ranges given in the type docs.
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `polach2005.k_a`,
-    /// `polach2005.k_s`, `polach2005.a_ratio` or `polach2005.b`.
+    /// [`InputError::OutOfRange`] naming `laws.polach2005.k_a`,
+    /// `laws.polach2005.k_s` (also when kS > kA), `laws.polach2005.a_ratio`
+    /// or `laws.polach2005.b` ([`limits`]).
     pub fn validate(&self) -> Result<(), InputError> {
-        check_positive_upto("polach2005.k_a", self.k_a, 0.0, 1.0, "0 < kA <= 1")?;
-        check_positive_upto("polach2005.k_s", self.k_s, 0.0, 1.0, "0 < kS <= kA <= 1")?;
+        limits::POLACH_K_A.check(self.k_a)?;
+        limits::POLACH_K_S.check(self.k_s)?;
         if self.k_s > self.k_a {
-            return Err(out_of_range(
-                "polach2005.k_s",
-                self.k_s,
-                "0 < kS <= kA <= 1",
-            ));
+            return Err(InputError::OutOfRange {
+                field: limits::POLACH_K_S.field.into(),
+                value: self.k_s,
+                allowed: format!("{}, and kS <= kA", limits::POLACH_K_S.allowed()).into(),
+            });
         }
-        check_positive_upto("polach2005.a_ratio", self.a_ratio, 0.0, 1.0, "0 < A <= 1")?;
-        check_closed("polach2005.b", self.b, 0.0, 100.0, "0 <= B <= 100 s/m")?;
+        limits::POLACH_A_RATIO.check(self.a_ratio)?;
+        limits::POLACH_B.check(self.b)?;
         Ok(())
     }
 
@@ -199,51 +203,42 @@ pub fn spin_factor_km(eps_m: f64) -> f64 {
 }
 
 /// Polach 2000 creep forces \[N\] with spin, Kalker's signs.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_polach2000(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(polach2000_unchecked(input))
+pub fn creep_force_polach2000(contact: &Contact, creepage: &Creepage) -> LawForces {
+    polach_core(contact, creepage, contact.friction(), 1.0, 1.0)
 }
 
-/// Polach 2005 creep forces \[N\] with spin, Kalker's signs; `input.friction`
-/// is mu0 and `input.speed` the rolling speed V for the slip velocity.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input or parameter out of range
-/// ([`LawInput::validate`], [`Polach2005Params::validate`]).
+/// Polach 2005 creep forces \[N\] with spin, Kalker's signs; the contact's
+/// friction is mu0, and `speed` \[m/s\] the rolling speed V that makes the
+/// slip velocity w = V sqrt(xi^2 + eta^2). `params` are assumed checked
+/// ([`Polach2005Params::validate`]).
 pub fn creep_force_polach2005(
-    input: &LawInput,
+    contact: &Contact,
+    creepage: &Creepage,
+    speed: f64,
     params: &Polach2005Params,
-) -> Result<LawForces, InputError> {
-    input.validate()?;
-    params.validate()?;
-    Ok(polach2005_unchecked(input, params))
-}
-
-pub(crate) fn polach2000_unchecked(input: &LawInput) -> LawForces {
-    polach_core(input, input.friction, 1.0, 1.0)
-}
-
-pub(crate) fn polach2005_unchecked(input: &LawInput, p: &Polach2005Params) -> LawForces {
-    let s = input.creepage.longitudinal.hypot(input.creepage.lateral);
-    let w = input.speed * s; // slip velocity [m/s], Polach 2005
-    polach_core(input, p.friction(input.friction, w), p.k_a, p.k_s)
+) -> LawForces {
+    let s = creepage.longitudinal.hypot(creepage.lateral);
+    let w = speed * s; // slip velocity [m/s], Polach 2005
+    polach_core(
+        contact,
+        creepage,
+        params.friction(contact.friction(), w),
+        params.k_a,
+        params.k_s,
+    )
 }
 
 /// Polach's creep and spin parts for friction `mu` and reduction factors
 /// (kA = kS = 1 is Polach 2000), with the mu Q guard.
-fn polach_core(input: &LawInput, mu: f64, k_a: f64, k_s: f64) -> LawForces {
-    let g = input.shear_modulus;
-    let (a, b) = (input.ellipse.a, input.ellipse.b);
-    let c = input.ellipse.c();
-    let k = &input.kalker;
-    let xi = input.creepage.longitudinal;
-    let eta = input.creepage.lateral;
-    let phi = input.creepage.spin;
-    let mu_q = mu * input.normal_load;
+fn polach_core(contact: &Contact, creepage: &Creepage, mu: f64, k_a: f64, k_s: f64) -> LawForces {
+    let g = contact.shear_modulus();
+    let (a, b) = (contact.a(), contact.b());
+    let c = contact.c();
+    let k = contact.kalker();
+    let xi = creepage.longitudinal;
+    let eta = creepage.lateral;
+    let phi = creepage.spin;
+    let mu_q = mu * contact.normal_load();
     if mu_q == 0.0 {
         return LawForces::default();
     }

@@ -19,44 +19,25 @@
 //! the original paper is not returned.
 //!
 //! ```
+//! use railcontact::contact::Contact;
 //! use railcontact::creepage::Creepage;
 //! use railcontact::hertz::ContactEllipse;
-//! use railcontact::kalker::kalker_coefficients_tabulated;
-//! use railcontact::laws::{shen_hedrick_elkins::creep_force_shen_hedrick_elkins, LawInput};
-//! let input = LawInput {
-//!     shear_modulus: 8.2e10,
-//!     ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-//!     kalker: kalker_coefficients_tabulated(1.0, 0.25).unwrap(),
-//!     normal_load: 1e5,
-//!     friction: 0.3,
-//!     creepage: Creepage::new(0.0, 0.0, 1.0).unwrap(),
-//!     speed: 0.0,
-//! };
-//! let f = creep_force_shen_hedrick_elkins(&input).unwrap();
+//! use railcontact::laws::shen_hedrick_elkins::creep_force_shen_hedrick_elkins;
+//! use railcontact::material::Material;
+//! let m = Material::from_shear(8.2e10, 0.25).unwrap();
+//! let contact = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();
+//! let f = creep_force_shen_hedrick_elkins(&contact, &Creepage::new(0.0, 0.0, 1.0).unwrap());
 //! assert!(f.fy < 0.0 && f.fx == 0.0); // Fy = -G c^3 c23 phi, saturated
 //! ```
 
 use super::vermeulen_johnson::saturation;
-use super::{saturate_along, LawForces, LawInput};
-use crate::error::InputError;
+use super::{linear_parts, saturate_along, LawForces};
+use crate::contact::Contact;
+use crate::creepage::Creepage;
 
 /// Shen-Hedrick-Elkins creep forces \[N\], Kalker's signs, spin included in
 /// the linear lateral force.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_shen_hedrick_elkins(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(unchecked(input))
-}
-
-pub(crate) fn unchecked(input: &LawInput) -> LawForces {
-    let (lx, ly_creep, ly_spin) = input.linear_parts();
-    saturate_along(
-        lx,
-        ly_creep + ly_spin,
-        input.friction * input.normal_load,
-        saturation,
-    )
+pub fn creep_force_shen_hedrick_elkins(contact: &Contact, creepage: &Creepage) -> LawForces {
+    let (lx, ly_creep, ly_spin) = linear_parts(contact, creepage);
+    saturate_along(lx, ly_creep + ly_spin, contact.mu_n(), saturation)
 }

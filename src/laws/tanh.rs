@@ -14,26 +14,10 @@
 //! assert!((saturation(0.5) - 0.5f64.tanh()).abs() < 1e-16);
 //! ```
 
-use super::{saturate_without_spin, LawForces, LawInput};
-use crate::error::InputError;
 
 /// `g(u) = tanh(u)` for the reduced creepage `u >= 0`.
 pub fn saturation(u: f64) -> f64 {
     u.tanh()
-}
-
-/// tanh-law creep forces \[N\], Kalker's signs, spin neglected.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_tanh(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(unchecked(input))
-}
-
-pub(crate) fn unchecked(input: &LawInput) -> LawForces {
-    saturate_without_spin(input, saturation)
 }
 
 #[cfg(test)]

@@ -28,8 +28,6 @@
 //! assert!((saturation(1.5) - 0.875).abs() < 1e-15);
 //! ```
 
-use super::{saturate_without_spin, LawForces, LawInput};
-use crate::error::InputError;
 
 /// The Johnson-Vermeulen cubic `g(u) = u - u^2/3 + u^3/27` for
 /// `0 <= u < 3`, 1 beyond (Handbook eq. 4.24 written in u = 3 nu'); `u` is
@@ -42,20 +40,6 @@ pub fn saturation(u: f64) -> f64 {
     } else {
         1.0
     }
-}
-
-/// Vermeulen-Johnson creep forces \[N\], Kalker's signs, spin neglected.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] for an input out of range
-/// ([`LawInput::validate`]).
-pub fn creep_force_vermeulen_johnson(input: &LawInput) -> Result<LawForces, InputError> {
-    input.validate()?;
-    Ok(unchecked(input))
-}
-
-pub(crate) fn unchecked(input: &LawInput) -> LawForces {
-    saturate_without_spin(input, saturation)
 }
 
 #[cfg(test)]

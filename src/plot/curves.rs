@@ -11,18 +11,9 @@ use plotters::prelude::*;
 /// Colour of a model's curve, by its key (Okabe & Ito's colour-blind safe
 /// set, then two more).
 pub fn series_colour(name: &str) -> RGBColor {
-    match name {
-        "linear" => RGBColor(150, 150, 150),
-        "fastsim" => RGBColor(204, 0, 102),
-        "vermeulen_johnson" => RGBColor(230, 159, 0),
-        "shen_hedrick_elkins" => RGBColor(86, 180, 233),
-        "exponential" => RGBColor(0, 158, 115),
-        "tanh" => RGBColor(213, 94, 0),
-        "arctan" => RGBColor(0, 114, 178),
-        "polach2000" => RGBColor(140, 86, 75),
-        "polach2005" => RGBColor(148, 103, 189),
-        _ => RGBColor(120, 120, 120),
-    }
+    crate::model::model(name)
+        .and_then(|m| m.colour)
+        .map_or(RGBColor(120, 120, 120), |c| RGBColor(c.0, c.1, c.2))
 }
 
 /// How to draw the curves.
@@ -129,7 +120,8 @@ pub fn draw_saturation_curves<DB: DrawingBackend>(
                 .into_iter()
                 .map(|p| Circle::new(p, pal.px(3.0), colour.filled())),
         )?;
-        legend.push(("Exact theory (Kalker 1990)".to_string(), colour));
+        let label = crate::model::model("exact").map_or("exact", |m| m.label);
+        legend.push((label.to_string(), colour));
     }
     for (name, x, y) in style.operating {
         if (style.visible)(name) && y.is_finite() {

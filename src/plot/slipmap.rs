@@ -5,7 +5,8 @@
 
 use super::ellipse::Palette;
 use super::ChartFrame;
-use crate::fastsim::FastsimMap;
+use crate::map::ElementMap;
+use crate::model::model;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -31,8 +32,9 @@ fn element_colour(palette: &Palette, slipping: bool, traction_ratio: f64) -> RGB
     blend(palette.background, base, 0.15 + 0.85 * traction_ratio)
 }
 
-/// Draws the element map of the last FASTSIM solve on `area` (axes in mm,
-/// equal scales), with a legend. Each element is a rectangle dx by dy at
+/// Draws an element map (FASTSIM's, the exact theory's) on `area` (axes
+/// in mm, equal scales), with a legend; the caption names the model from
+/// the registry. Each element is a rectangle dx by dy at
 /// its centre; the shade is |p| / (mu p0), p0 the peak pressure of the
 /// bound. One rectangle per element: keep grids modest (say up to
 /// 200 x 200) for SVG output.
@@ -41,27 +43,22 @@ fn element_colour(palette: &Palette, slipping: bool, traction_ratio: f64) -> RGB
 ///
 /// ```
 /// use plotters::prelude::*;
+/// use railcontact::contact::Contact;
 /// use railcontact::creepage::Creepage;
-/// use railcontact::fastsim::{FastsimInput, FastsimOptions, FastsimSolver};
+/// use railcontact::fastsim::{FastsimOptions, FastsimSolver};
 /// use railcontact::hertz::ContactEllipse;
-/// use railcontact::kalker::kalker_coefficients_tabulated;
+/// use railcontact::material::Material;
 /// use railcontact::plot::{ellipse::Palette, slipmap::draw_slip_map};
 ///
-/// let input = FastsimInput {
-///     shear_modulus: 8.2e10,
-///     ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-///     kalker: kalker_coefficients_tabulated(1.0, 0.25).unwrap(),
-///     normal_load: 1e5,
-///     friction: 0.3,
-///     creepage: Creepage::new(1e-3, 0.0, 0.0).unwrap(),
-/// };
+/// let m = Material::from_shear(8.2e10, 0.25).unwrap();
+/// let contact = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();
 /// let mut solver = FastsimSolver::new();
 /// let options = FastsimOptions { nx: 20, ny: 20, ..FastsimOptions::default() };
-/// solver.solve(&input, &options).unwrap();
+/// solver.solve(&contact, &Creepage::new(1e-3, 0.0, 0.0).unwrap(), &options).unwrap();
 /// let mut svg = String::new();
 /// {
 ///     let root = SVGBackend::with_string(&mut svg, (400, 320)).into_drawing_area();
-///     draw_slip_map(&root, &solver.map(), &Palette::LIGHT).unwrap();
+///     draw_slip_map(&root, solver.map(), &Palette::LIGHT).unwrap();
 ///     root.present().unwrap();
 /// }
 /// assert!(svg.contains("slip fraction"));
@@ -71,23 +68,13 @@ fn element_colour(palette: &Palette, slipping: bool, traction_ratio: f64) -> RGB
 /// The backend's drawing error.
 pub fn draw_slip_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    map: &FastsimMap<'_>,
+    map: &ElementMap,
     palette: &Palette,
 ) -> Result<ChartFrame, DrawingAreaErrorKind<DB::ErrorType>> {
-    draw_slip_map_titled(area, map, palette, "FASTSIM")
-}
-
-/// As [`draw_slip_map`], with `model` naming the solution in the caption
-/// (the exact theory's map has the same shape of data).
-///
-/// # Errors
-/// The backend's drawing error.
-pub fn draw_slip_map_titled<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    map: &FastsimMap<'_>,
-    palette: &Palette,
-    model: &str,
-) -> Result<ChartFrame, DrawingAreaErrorKind<DB::ErrorType>> {
+    let model = match map.model.as_str() {
+        "exact" => "Exact theory",
+        key => model(key).map_or("FASTSIM", |m| m.label),
+    };
     area.fill(&palette.background)?;
     let font = |size: f64| palette.font(size);
     let px = |v: f64| palette.px(v);
@@ -230,27 +217,24 @@ pub fn draw_slip_map_titled<DB: DrawingBackend>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::contact::Contact;
     use crate::creepage::Creepage;
-    use crate::fastsim::{FastsimInput, FastsimOptions, FastsimSolver};
+    use crate::fastsim::{FastsimOptions, FastsimSolver};
     use crate::hertz::ContactEllipse;
-    use crate::kalker::kalker_coefficients_tabulated;
+    use crate::material::Material;
 
     fn solved(nx: usize, ny: usize) -> FastsimSolver {
-        let input = FastsimInput {
-            shear_modulus: 8.2e10,
-            ellipse: ContactEllipse::new(0.006, 0.0042).unwrap(),
-            kalker: kalker_coefficients_tabulated(0.7, 0.25).unwrap(),
-            normal_load: 1e5,
-            friction: 0.3,
-            creepage: Creepage::new(2e-3, 0.0, 0.0).unwrap(),
-        };
+        let m = Material::from_shear(8.2e10, 0.25).unwrap();
+        let e = ContactEllipse::new(0.006, 0.0042).unwrap();
+        let c = Contact::new(m, e, 1e5, 0.3).unwrap();
         let mut s = FastsimSolver::new();
         let o = FastsimOptions {
             nx,
             ny,
             ..FastsimOptions::default()
         };
-        s.solve(&input, &o).unwrap();
+        s.solve(&c, &Creepage::new(2e-3, 0.0, 0.0).unwrap(), &o)
+            .unwrap();
         s
     }
 
@@ -260,7 +244,7 @@ mod tests {
         let mut svg = String::new();
         {
             let root = SVGBackend::with_string(&mut svg, (480, 360)).into_drawing_area();
-            draw_slip_map(&root, &s.map(), &Palette::LIGHT).unwrap();
+            draw_slip_map(&root, s.map(), &Palette::LIGHT).unwrap();
             root.present().unwrap();
         }
         assert!(
@@ -291,7 +275,7 @@ mod tests {
         let mut svg = String::new();
         {
             let root = SVGBackend::with_string(&mut svg, (200, 100)).into_drawing_area();
-            draw_slip_map(&root, &s.map(), &Palette::DARK).unwrap();
+            draw_slip_map(&root, s.map(), &Palette::DARK).unwrap();
             root.present().unwrap();
         }
         assert!(svg.contains("no FASTSIM result"));

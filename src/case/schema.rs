@@ -1,0 +1,247 @@
+//! The case as the user writes it: the serde types of the JSON schema
+//! (see the README), with their documented defaults. Nothing here checks
+//! a range: [`Case::resolve`](super::Problem) does that, once.
+
+use crate::constant_coefficient::ConstantCoefficients;
+use crate::creepage::{CurveKinematics, WheelSpeedKinematics, WheelsetKinematics};
+use crate::creepage::Creepage;
+use crate::error::InputError;
+use crate::exact::ExactOptions;
+use crate::fastsim::FastsimOptions;
+use crate::hertz::ContactRadii;
+use crate::kalker::KalkerMethod;
+use crate::laws::LawParams;
+use crate::limits;
+use crate::material::Material;
+use serde::{Deserialize, Serialize};
+
+/// Material as given in a case: G or E (not both) and nu.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialInput {
+    /// Shear modulus G \[Pa\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shear_modulus: Option<f64>,
+    /// Young's modulus E \[Pa\], instead of G.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus: Option<f64>,
+    /// Poisson's ratio nu [-] (default 0.28).
+    #[serde(default = "default_nu")]
+    pub poisson_ratio: f64,
+}
+
+fn default_nu() -> f64 {
+    limits::POISSON_RATIO.default.unwrap_or(Material::STEEL.poisson_ratio)
+}
+
+impl Default for MaterialInput {
+    fn default() -> Self {
+        MaterialInput {
+            shear_modulus: Some(Material::STEEL.shear_modulus),
+            youngs_modulus: None,
+            poisson_ratio: Material::STEEL.poisson_ratio,
+        }
+    }
+}
+
+impl MaterialInput {
+    /// The validated material.
+    ///
+    /// # Errors
+    /// A field error under `material.`.
+    pub fn resolve(&self) -> Result<Material, InputError> {
+        match (self.shear_modulus, self.youngs_modulus) {
+            (Some(g), None) => Material::from_shear(g, self.poisson_ratio),
+            (None, Some(e)) => Material::from_youngs(e, self.poisson_ratio),
+            (None, None) => Material::from_shear(Material::STEEL.shear_modulus, self.poisson_ratio),
+            (Some(_), Some(_)) => Err(InputError::Invalid {
+                field: limits::YOUNGS_MODULUS.field.into(),
+                message: "give either shear_modulus or youngs_modulus, not both".into(),
+            }),
+        }
+    }
+}
+
+/// Semi-axes of the contact ellipse \[m\].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SemiAxes {
+    /// Along the rolling direction \[m\].
+    pub a: f64,
+    /// Lateral \[m\].
+    pub b: f64,
+}
+
+/// Curvatures of the gap h = A x^2 + B y^2 [1/m].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Curvatures {
+    /// A, along the rolling direction [1/m].
+    pub a: f64,
+    /// B, lateral [1/m].
+    pub b: f64,
+}
+
+/// The ellipse ratio and the curvature sum; Hertz gives the size from the
+/// load (what the page's b/a slider drives).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Shape {
+    /// b/a [-], 0.01..=100.
+    pub b_over_a: f64,
+    /// A + B [1/m], 2e-3..=2e4.
+    pub curvature_sum: f64,
+}
+
+/// How the contact ellipse is given.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum ContactInput {
+    /// The ellipse itself \[m\].
+    SemiAxes(SemiAxes),
+    /// The gap curvatures; Hertz gives the ellipse.
+    Curvatures(Curvatures),
+    /// Wheel and rail radii; Hertz gives the ellipse.
+    Radii(ContactRadii),
+    /// b/a and A + B; Hertz gives the size.
+    Shape(Shape),
+}
+
+/// Which surface-stress model the `stress` section uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StressModel {
+    /// Seed 001 eqs. 1-5: the plane-strain (line contact) closed form.
+    #[default]
+    PlaneStrain,
+    /// The elastic half-space under the elliptical contact, on its rolling
+    /// axis (see [`crate::surface`]); slower, exact.
+    HalfSpace,
+}
+
+/// Options of the `stress` section.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StressOptions {
+    /// The model (default `plane_strain`, seed 001).
+    #[serde(default)]
+    pub model: StressModel,
+    /// Points of the profile along -a..=a, 2..=401 (default 41).
+    #[serde(default = "default_stress_points")]
+    pub points: usize,
+}
+
+fn default_stress_points() -> usize {
+    limits::STRESS_POINTS.default_count()
+}
+
+impl Default for StressOptions {
+    fn default() -> Self {
+        StressOptions {
+            model: StressModel::PlaneStrain,
+            points: default_stress_points(),
+        }
+    }
+}
+
+/// One calculation: the inputs of every section of the report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// Elastic constants (default steel, G = 8.2e10 Pa, nu = 0.28).
+    #[serde(default)]
+    pub material: MaterialInput,
+    /// Normal load N \[N\], 1e-3..=1e7 (required).
+    pub normal_load: f64,
+    /// Friction coefficient mu [-], 1e-4..=2 (default 0.3).
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+    /// The contact ellipse.
+    pub contact: ContactInput,
+    /// Creepages at the contact centre (default all zero).
+    #[serde(default)]
+    pub creepage: Creepage,
+    /// Rolling speed V [m/s], 0..=200 (default 20): the slip velocity of
+    /// Polach 2005's falling friction and the friction power.
+    #[serde(default = "default_speed")]
+    pub speed: f64,
+    /// Constants of the saturation laws (default: Polach 2005 dry set).
+    #[serde(default)]
+    pub laws: LawParams,
+    /// How Kalker's coefficients are obtained (default: Kalker's table,
+    /// interpolated).
+    #[serde(default)]
+    pub kalker: KalkerOptions,
+    /// Surface-stress options (default: seed 001's plane-strain model, 41
+    /// points).
+    #[serde(default)]
+    pub stress: StressOptions,
+    /// FASTSIM grid and variant (default 50 x 50, elliptic bound, three
+    /// flexibilities).
+    #[serde(default)]
+    pub fastsim: FastsimOptions,
+    /// Optional Kalker's exact theory (`{"n": 40}`, see
+    /// [`ExactOptions`]): the report then has an `exact` section.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exact: Option<ExactOptions>,
+    /// Optional wheelset kinematics: the report then has a `kinematics`
+    /// section with the creepages of both wheels.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kinematics: Option<KinematicsInput>,
+    /// Optional constant creep coefficients (seeds 002/004): the report then
+    /// has a `constant_coefficient` section.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constant_coefficient: Option<ConstantCoefficients>,
+}
+
+fn default_friction() -> f64 {
+    limits::FRICTION.default.unwrap_or(0.3)
+}
+
+fn default_speed() -> f64 {
+    limits::SPEED.default.unwrap_or(20.0)
+}
+
+/// How Kalker's coefficients are obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KalkerOptions {
+    /// `table` (default), `handbook_fit` or `closed_form`.
+    #[serde(default)]
+    pub method: KalkerMethod,
+}
+
+/// Wheelset kinematics, one of three descriptions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum KinematicsInput {
+    /// Straight track, quasi-static and dynamic terms
+    /// ([`creepage_straight_track`]).
+    StraightTrack(WheelsetKinematics),
+    /// A curve ([`creepage_in_curve`]).
+    Curve(CurveKinematics),
+    /// Measured wheel angular speeds ([`creepage_from_wheel_speeds`]).
+    WheelSpeeds(WheelSpeedKinematics),
+}
+
+/// Parses a case from JSON text, with the path of any offending field.
+///
+/// # Errors
+/// [`InputError::Invalid`] with the dotted path (e.g. `creepage.spin`) for
+/// syntax errors, missing or unknown fields and wrong types.
+pub fn parse_case(json: &str) -> Result<Case, InputError> {
+    let de = &mut serde_json::Deserializer::from_str(json);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path.is_empty() || path == "." {
+            "case".to_string()
+        } else {
+            path
+        };
+        InputError::Invalid {
+            field: field.into(),
+            message: e.into_inner().to_string().into(),
+        }
+    })
+}
+

@@ -1,0 +1,113 @@
+//! FASTSIM's flexibilities: Kalker's three, one weighted, or the blend
+//! of Vollebregt & Voltr (2023).
+
+use super::Flexibility;
+use crate::contact::Contact;
+use crate::creepage::Creepage;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Flexibilities [m/Pa] for the longitudinal, lateral and spin creepage.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Flexibilities {
+    /// L_x [m/Pa], used with xi (and for the x-slip).
+    pub longitudinal: f64,
+    /// L_y [m/Pa], used with eta (and for the y-slip).
+    pub lateral: f64,
+    /// L_spin [m/Pa], used with phi.
+    pub spin: f64,
+}
+
+/// Kalker's three flexibilities L1 = 8a/(3 G c11), L2 = 8a/(3 G c22),
+/// L3 = pi a sqrt(a/b)/(4 G c23) [m/Pa] (Handbook eq. 4.29;
+/// REFERENCES.md).
+///
+/// ```
+/// use railcontact::contact::Contact;
+/// use railcontact::fastsim::flexibilities_kalker;
+/// use railcontact::hertz::ContactEllipse;
+/// use railcontact::material::Material;
+/// let e = ContactEllipse::new(0.006, 0.006).unwrap();
+/// let m = Material::from_shear(8.2e10, 0.25).unwrap();
+/// let l = flexibilities_kalker(&Contact::new(m, e, 1e5, 0.3).unwrap());
+/// assert!((l.longitudinal - 8.0 * 0.006 / (3.0 * 8.2e10 * 4.12)).abs() < 1e-24);
+/// ```
+pub fn flexibilities_kalker(contact: &Contact) -> Flexibilities {
+    let (a, b, g) = (contact.a(), contact.b(), contact.shear_modulus());
+    let kalker = contact.kalker();
+    Flexibilities {
+        longitudinal: 8.0 * a / (3.0 * g * kalker.c11),
+        lateral: 8.0 * a / (3.0 * g * kalker.c22),
+        spin: PI * a * (a / b).sqrt() / (4.0 * g * kalker.c23),
+    }
+}
+
+/// The flexibilities a solve with `variant` uses, and the blend weight w
+/// (0 for [`Flexibility::Three`], 1 for [`Flexibility::One`]).
+pub fn flexibilities_for(
+    contact: &Contact,
+    creepage: &Creepage,
+    variant: Flexibility,
+) -> (Flexibilities, f64) {
+    let l = flexibilities_kalker(contact);
+    let Creepage {
+        longitudinal: xi,
+        lateral: eta,
+        spin: phi,
+    } = *creepage;
+    match variant {
+        Flexibility::Three => (l, 0.0),
+        Flexibility::One => {
+            let c = contact.c();
+            // Kalker 1982 weighted mean (as given in the brief).
+            let den = (xi * xi + eta * eta + c * c * phi * phi).sqrt();
+            let single = if den > 0.0 {
+                (xi.abs() * l.longitudinal + eta.abs() * l.lateral + c * phi.abs() * l.spin) / den
+            } else {
+                l.longitudinal
+            };
+            (
+                Flexibilities {
+                    longitudinal: single,
+                    lateral: single,
+                    spin: single,
+                },
+                1.0,
+            )
+        }
+        Flexibility::Blended => {
+            // CONTACT m_hertz::simpflex (Vollebregt & Voltr 2023 blending).
+            let a = contact.a();
+            let c = contact.c();
+            let g = contact.shear_modulus();
+            let k = contact.kalker();
+            let mun = contact.mu_n();
+            let ch_xi = mun / (g * c * c * k.c11);
+            let ch_eta = mun / (g * c * c * k.c22);
+            // CONTACT's units are mm: spin in rad/mm.
+            let ch_phi_mm = mun / (g * c * c * c * k.c23) * 1e-3;
+            let phi_mm = phi * 1e-3;
+            let f = ((xi * xi + eta * eta + phi_mm * phi_mm)
+                / (ch_xi * ch_xi + ch_eta * ch_eta + ch_phi_mm * ch_phi_mm))
+                .sqrt();
+            let w = (f / 3.0).clamp(0.0, 1.0);
+            if w > 0.0 {
+                let ks = 3.0 * PI * a / 32.0 * phi; // (pi a^2/4)/(8a/3) phi
+                let num = xi * xi + eta * eta + ks * ks;
+                let den = xi * xi / l.longitudinal + eta * eta / l.lateral + ks * ks / l.spin;
+                let lc = num / den;
+                (
+                    Flexibilities {
+                        longitudinal: (1.0 - w) * l.longitudinal + w * lc,
+                        lateral: (1.0 - w) * l.lateral + w * lc,
+                        spin: (1.0 - w) * l.spin + w * lc,
+                    },
+                    w,
+                )
+            } else {
+                (l, 0.0)
+            }
+        }
+    }
+}
+

@@ -1,0 +1,465 @@
+//! Kalker's FASTSIM: the simplified theory of rolling contact on an
+//! elliptic contact, with the totals (Fx, Fy, Mz, slip fraction, friction
+//! power) and the per-element map of tractions and slip.
+//!
+//! Sources: J.J. Kalker, "A fast algorithm for the simplified theory of
+//! rolling contact", Vehicle System Dynamics 11 (1982) 1-13; the Handbook
+//! of Railway Vehicle Dynamics, ch. 4, sec. H (seed 000, eqs. 4.27-4.33);
+//! for the blended flexibility the CONTACT program of E.A.H. Vollebregt
+//! (Vtech CMCC, Apache-2.0), module `m_hertz`, subroutine `simpflex`
+//! (see [`Flexibility::Blended`]).
+//!
+//! # The model
+//!
+//! The simplified theory replaces the elastic half-space by independent
+//! "brushes": the surface displacement is u = L p (flexibility L [m/Pa]).
+//! In steady rolling the material flows through the contact in -x, so at
+//! a point the slip (per unit rolling speed V) is s = w - du/dx, with the
+//! rigid slip w = (xi - phi y, eta + phi x). In adhesion s = 0, hence,
+//! marching from the leading edge x = a_y of a strip (where p = 0) towards
+//! the trailing edge -a_y (Handbook eqs. 4.27-4.28, 4.33):
+//!
+//! ```text
+//! p_x(x - dx) = p_x(x) - (xi / L1 - phi y / L3) dx
+//! p_y(x - dx) = p_y(x) - (eta / L2 + phi x_m / L3) dx     (x_m: mid-step)
+//! ```
+//!
+//! The minus sign is fixed by the convention that the traction acts on the
+//! wheel: integrating the adhesive solution p_x = -(xi/L1)(a_y - x) over the
+//! ellipse gives Fx = -(xi/L1) 8a^2 b/3 = -G c^2 c11 xi with
+//! L1 = 8a/(3 G c11), Kalker's linear theory with its sign (Handbook eq.
+//! 4.29; the same holds for Fy(eta) with L2 = 8a/(3 G c22) and for Fy(phi)
+//! with L3 = pi a sqrt(a/b) / (4 G c23)).
+//!
+//! Each element takes the trial traction above; when |p| > mu p_n the
+//! traction is scaled back onto the bound, keeping the trial direction
+//! (Kalker 1982), and the element slips.
+//!
+//! # Discretisation (as the Handbook, sec. H.1, fig. 4.12)
+//!
+//! - `ny` strips of equal width dy = 2b/ny across the ellipse, strip j at
+//!   y_j = b (2j + 1 - ny)/ny (j = 0 at y = -b); its half-length
+//!   a_j = a sqrt(1 - (y_j/b)^2) is taken at the strip centre.
+//! - each strip is cut into `nx` elements of equal length dx_j = 2 a_j/nx;
+//!   element i (0 at the leading edge) has its centre at
+//!   x = a_j (nx - 2i - 1)/nx. Tractions, pressure, slip and the traction
+//!   bound are evaluated at the element centres (Handbook sec. H.1: "the
+//!   pressure and elementary forces are considered in the centre of each
+//!   element"). The march steps from the leading edge to the first centre
+//!   (dx/2), then from centre to centre (dx), with the spin term taken at
+//!   the middle of each step, so the unsaturated tractions at the centres
+//!   are the exact simplified-theory values and the totals (midpoint rule)
+//!   are second-order accurate.
+//! - The pressure is the Hertz ellipsoid p0 sqrt(1 - x^2/a^2 - y^2/b^2),
+//!   p0 = 3N/(2 pi a b) ([`TractionBound::Elliptic`], default) or Kalker's
+//!   parabola 2N/(pi a b) (1 - x^2/a^2 - y^2/b^2)
+//!   ([`TractionBound::Parabolic`]), at the element centres, then scaled
+//!   by one factor so that the element pressures sum to N exactly (the
+//!   midpoint sums overestimate the load of a concave pressure). The
+//!   factor (elliptic bound, n x n) is 0.9855 at n = 10, 0.9989 at 50,
+//!   0.99964 at 100, 0.99996 at 400; it makes full sliding give mu N and
+//!   keeps |(Fx, Fy)| <= mu N on every grid.
+//!
+//! # Outputs
+//!
+//! - Fx, Fy \[N\], Mz [N m] on the wheel, Mz = sum (x p_y - y p_x) dA about
+//!   the contact centre; the same signs as [`crate::linear`].
+//! - `slip_fraction`: slipping share of the AREA, sum of the slipping
+//!   elements' areas dx_j dy over the sum of all element areas.
+//! - `friction_power_per_speed` W/V \[N\]: the frictional power dissipated in
+//!   the contact divided by the rolling speed, the sum over elements of
+//!   -(p . s) dA = |p . s| dA (traction opposes slip), s the dimensionless
+//!   slip. It equals the friction work per metre rolled [J/m]; multiply by
+//!   V [m/s] for watts. See the last item for the quadrature used.
+//! - the map (see [`FastsimSolver::map`]): per element centre (x, y), size
+//!   (dx, dy), pressure, traction (px, py), slipping flag and slip
+//!   (sx, sy) [-] (slip velocity per unit V). The slip of a slipping element
+//!   is s_i = L_i (p_i - p_trial,i)/step (i = x, y), zero in adhesion and
+//!   opposed to the traction; L_x, L_y are the flexibilities of the
+//!   variant used (L1, L2 for three flexibilities); with three
+//!   flexibilities the spin enters as the modified rigid slip
+//!   (xi - phi y L1/L3, eta + phi x L2/L3), and the slip is relative to it
+//!   (as CONTACT's simplified theory with three flexibilities).
+//! - The friction power uses, per element, the traction averaged over the
+//!   march step (p_prev + p)/2 with the element's slip, plus a last half
+//!   step per strip from the last centre to the trailing edge x = -a_j,
+//!   where the bound is zero and the stored elastic energy L p^2/2 is
+//!   released by slip. This makes the discrete sum satisfy the energy
+//!   identity of the continuum (W/V = work of the creep forces, see below)
+//!   and converge at second order; summing p . s at the centres alone
+//!   would miss up to 4 % on 400 x 400.
+//!
+//! # Measured accuracy
+//!
+//! Linear regime (no element slipping; 200 x 200, Kalker's nu = 0.25
+//! coefficients, b/a = 0.2, 0.5, 1, 2, 5; tests/fastsim_reference.rs):
+//! Fx(xi), Fy(eta), Fy(phi) reproduce c11, c22, c23 to better than 2e-5
+//! relative (the midpoint rule across strips errs by 1/(2 ny^2)).
+//! FASTSIM's moment is not Kalker's: the simplified theory gives the
+//! closed forms Mz(eta) = (3 pi/32) G c22 a^2 b eta and
+//! Mz(phi) = -(32/(15 pi)) G c23 a^(1/2) b^(7/2) phi, i.e. the ratios to
+//! linear theory (3 pi/32)(c22/c23) sqrt(a/b) and
+//! (32/(15 pi))(c23/c33)(b/a)^(3/2). For b/a = 1, nu = 0.25 these are
+//! 0.7353 for the Mz-eta coupling and 0.8389 for c33 (measured 0.7353,
+//! 0.8389 on 200 x 200); b/a = 0.5: 0.7790 and 0.7681; b/a = 2: 0.6748
+//! and 0.9246. Over this range FASTSIM's spin moment is 8 to 23 % below
+//! Kalker's c33 and its Mz-eta coupling 22 to 33 % below c23: use
+//! [`crate::linear`] where the moment matters.
+//!
+//! Convergence, reference case b/a = 1 (a = b = 6 mm), G = 8.2e10 Pa,
+//! c11 = 4.12, c22 = 3.67, c23 = 1.47, N = 1e5 N, mu = 0.3, xi = 1e-3,
+//! eta = 5e-4, phi = 0.3 rad/m (partial slip), elliptic bound, three
+//! flexibilities, n x n elements:
+//!
+//! | n | Fx \[N\] | Fy \[N\] | Mz [N m] | slip fraction | W/V \[N\] |
+//! |---:|---:|---:|---:|---:|---:|
+//! | 10 | -9771.4 | -12428.3 | -18.631 | 0.1954 | 22.145 |
+//! | 20 | -9740.4 | -12336.4 | -18.350 | 0.1932 | 22.209 |
+//! | 50 | -9729.9 | -12290.2 | -18.380 | 0.1919 | 22.272 |
+//! | 100 | -9728.7 | -12278.1 | -18.410 | 0.1914 | 22.294 |
+//! | 200 | -9728.7 | -12272.3 | -18.431 | 0.1914 | 22.306 |
+//! | 400 | -9728.9 | -12269.6 | -18.442 | 0.1914 | 22.311 |
+//!
+//! (printed by the test `convergence_table_reference_case`; linear theory
+//! gives Fx = -12162, Fy = -13228 N here). Fx settles to 1e-4 by n = 50, Fy
+//! to 0.1 % by n = 100; Mz converges slowest (0.06 % from 200 to 400).
+//!
+//! Continuum check (pure xi, where the simplified theory has closed forms
+//! per strip): on 400 x 400 Fx is within 9e-5 of the continuum value for
+//! xi = 5e-4..4e-3 (both bounds), the slip fraction within 1.1e-3 and W/V
+//! within 2e-4 (tests/fastsim_reference.rs). The friction power obeys the
+//! energy identity W/V = -(Fx xi + Fy eta + Mz phi) to 1e-3 (without spin
+//! for three flexibilities: with L3 != L1, L2 the spin enters the march as
+//! a modified rigid slip, and the slip is measured against it).
+//!
+//! # Speed
+//!
+//! No allocation in the march; the geometry (centres, sizes, pressures) is
+//! rebuilt only when the grid, ellipse, load or bound change, so a
+//! saturation curve ([`fastsim_curve`]) only marches. Strips are marched
+//! two at a time for instruction-level parallelism. Criterion medians
+//! (benches/fastsim.rs, release profile, a shared 2-core machine):
+//! 44 us for the partial-slip reference case on 100 x 100 (4.4 ns per
+//! element), 1.09 ms for a 100-point saturation curve on 40 x 40 (6.8 ns
+//! per element: more elements slip, and a slipping element needs a square
+//! root and a division).
+//!
+//! # Example
+//!
+//! ```
+//! use railcontact::contact::Contact;
+//! use railcontact::creepage::Creepage;
+//! use railcontact::fastsim::{FastsimOptions, FastsimSolver};
+//! use railcontact::hertz::ContactEllipse;
+//! use railcontact::material::Material;
+//!
+//! let material = Material::from_shear(8.2e10, 0.25).unwrap();
+//! let ellipse = ContactEllipse::new(0.006, 0.006).unwrap();
+//! let contact = Contact::new(material, ellipse, 1e5, 0.3).unwrap();
+//! let creepage = Creepage::new(1e-6, 0.0, 0.0).unwrap();
+//! let mut solver = FastsimSolver::new();
+//! let r = solver.solve(&contact, &creepage, &FastsimOptions::default()).unwrap();
+//! // Tiny creepage: linear theory, Fx = -G c^2 c11 xi = -12.162 N (the
+//! // 50 strips add 1/(2 ny^2) = 2e-4).
+//! assert!((r.fx + 12.162).abs() < 3e-3);
+//! assert_eq!(r.fy, 0.0);
+//! assert_eq!(r.slip_fraction, 0.0);
+//! ```
+
+mod curve;
+mod flexibility;
+mod march;
+
+pub use curve::{fastsim_curve, FastsimCurvePoint, MAX_CURVE_POINTS};
+pub use flexibility::{flexibilities_for, flexibilities_kalker, Flexibilities};
+pub use march::FastsimSolver;
+
+use crate::error::InputError;
+use crate::limits;
+use crate::linear::CreepForces;
+use serde::{Deserialize, Serialize};
+
+/// The traction bound mu p_n: which normal pressure p_n is used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TractionBound {
+    /// The Hertz pressure p0 sqrt(1 - x^2/a^2 - y^2/b^2), p0 = 3N/(2 pi a b)
+    /// (default).
+    #[default]
+    Elliptic,
+    /// Kalker's parabolic pressure 2N/(pi a b) (1 - x^2/a^2 - y^2/b^2)
+    /// (Kalker 1982), peak 4/3 of the Hertz p0.
+    Parabolic,
+}
+
+/// Which flexibilities L [m/Pa] the march uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Flexibility {
+    /// Kalker's three flexibilities L1 = 8a/(3 G c11), L2 = 8a/(3 G c22),
+    /// L3 = pi a sqrt(a/b)/(4 G c23) (Handbook eq. 4.29) (default). Exact
+    /// in the linear regime; in full sliding the traction follows
+    /// (w_x/L1, w_y/L2) rather than the slip direction.
+    #[default]
+    Three,
+    /// One weighted flexibility for all three creepages,
+    /// L = (|xi| L1 + |eta| L2 + c |phi| L3) / sqrt(xi^2 + eta^2 + c^2 phi^2)
+    /// (Kalker 1982, as stated in the project brief; the paper's text was
+    /// not available here to check the formula). L = L1 at zero creepage
+    /// (where any L gives zero traction). The traction is parallel to the
+    /// slip in full sliding; linear forces are exact only for a single
+    /// creepage.
+    One,
+    /// The blend from three flexibilities (small creepage) to one (large
+    /// creepage) of Vollebregt & Voltr (2023), as implemented by Vollebregt
+    /// in CONTACT (`m_hertz.f90`, `simpflex`, Apache-2.0; the paper itself
+    /// was not available here):
+    /// L_i <- (1 - w) L_i + w L_c with the combined flexibility
+    /// L_c = (xi^2 + eta^2 + (k phi)^2) / (xi^2/L1 + eta^2/L2 + (k phi)^2/L3),
+    /// k = (pi a^2/4)/(8a/3) = 3 pi a/32, and the weight
+    /// w = clamp(f/3, 0, 1),
+    /// f = sqrt((xi^2 + eta^2 + phi^2) / (ch_xi^2 + ch_eta^2 + ch_phi^2)),
+    /// ch_xi = mu N/(G c^2 c11), ch_eta = mu N/(G c^2 c22),
+    /// ch_phi = mu N/(G c^3 c23). CONTACT works in mm, so phi and ch_phi
+    /// enter f in rad/mm; this module converts to rad/mm to reproduce it.
+    Blended,
+}
+
+/// Grid and model options of FASTSIM (the `fastsim` section of a case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FastsimOptions {
+    /// Elements per strip along x, 1..=1000 (default 50).
+    pub nx: usize,
+    /// Strips across y, 1..=1000 (default 50).
+    pub ny: usize,
+    /// Traction bound (default elliptic).
+    pub bound: TractionBound,
+    /// Flexibility variant (default three).
+    pub flexibility: Flexibility,
+}
+
+impl Default for FastsimOptions {
+    fn default() -> Self {
+        FastsimOptions {
+            nx: limits::FASTSIM_NX.default_count(),
+            ny: limits::FASTSIM_NY.default_count(),
+            bound: TractionBound::Elliptic,
+            flexibility: Flexibility::Three,
+        }
+    }
+}
+
+impl FastsimOptions {
+    /// Checks the grid sizes.
+    ///
+    /// # Errors
+    /// [`InputError::OutOfRange`] naming `fastsim.nx` or `fastsim.ny` when
+    /// 0 or above 1000.
+    pub fn validated(self) -> Result<Self, InputError> {
+        limits::FASTSIM_NX.check_count(self.nx)?;
+        limits::FASTSIM_NY.check_count(self.ny)?;
+        Ok(self)
+    }
+}
+
+/// Totals of one FASTSIM solve.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FastsimResult {
+    /// Longitudinal force on the wheel Fx \[N\].
+    pub fx: f64,
+    /// Lateral force on the wheel Fy \[N\].
+    pub fy: f64,
+    /// Spin moment about z Mz [N m].
+    pub mz: f64,
+    /// Slipping share of the contact area [-], 0..=1.
+    pub slip_fraction: f64,
+    /// Friction power per rolling speed W/V = sum |p . s| dA \[N\] (= J/m).
+    pub friction_power_per_speed: f64,
+    /// The flexibilities used [m/Pa].
+    pub flexibilities: Flexibilities,
+    /// Weight of the single flexibility: 0 (three), 1 (one), or the blend.
+    pub blend_weight: f64,
+}
+
+impl FastsimResult {
+    /// Fx, Fy, Mz as [`CreepForces`], to overlay with other models.
+    pub fn forces(&self) -> CreepForces {
+        CreepForces {
+            fx: self.fx,
+            fy: self.fy,
+            mz: self.mz,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::Contact;
+    use crate::creepage::Creepage;
+    use crate::hertz::ContactEllipse;
+    use crate::material::Material;
+
+    fn contact_with(a: f64, b: f64, n: f64, mu: f64) -> Contact {
+        let m = Material::from_shear(8.2e10, 0.25).unwrap();
+        Contact::new(m, ContactEllipse::new(a, b).unwrap(), n, mu).unwrap()
+    }
+
+    fn contact() -> Contact {
+        contact_with(0.006, 0.006, 1e5, 0.3)
+    }
+
+    fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+        Creepage::new(xi, eta, phi).unwrap()
+    }
+
+    fn opts(nx: usize, ny: usize) -> FastsimOptions {
+        FastsimOptions {
+            nx,
+            ny,
+            ..FastsimOptions::default()
+        }
+    }
+
+    #[test]
+    fn grid_sizes_zero_or_above_1000_name_the_option() {
+        let mut s = FastsimSolver::new();
+        let (c, w) = (contact(), creep(1e-3, 0.0, 0.0));
+        assert_eq!(s.solve(&c, &w, &opts(0, 10)).unwrap_err().field(), "fastsim.nx");
+        assert_eq!(
+            s.solve(&c, &w, &opts(10, 1001)).unwrap_err().field(),
+            "fastsim.ny"
+        );
+        assert!(s.solve(&c, &w, &opts(1000, 1)).is_ok());
+        assert!(s.solve(&c, &w, &opts(1, 1000)).is_ok());
+    }
+
+    #[test]
+    fn zero_creepage_gives_zero_everything() {
+        for flexibility in [Flexibility::Three, Flexibility::One, Flexibility::Blended] {
+            let mut s = FastsimSolver::new();
+            let o = FastsimOptions {
+                flexibility,
+                ..FastsimOptions::default()
+            };
+            let r = s.solve(&contact(), &creep(0.0, 0.0, 0.0), &o).unwrap();
+            assert_eq!((r.fx, r.fy, r.mz), (0.0, 0.0, 0.0));
+            assert_eq!(r.slip_fraction, 0.0);
+            assert_eq!(r.friction_power_per_speed, 0.0);
+            assert!(r.flexibilities.longitudinal.is_finite());
+        }
+    }
+
+    #[test]
+    fn element_at_finds_the_element_under_a_point_and_nothing_outside() {
+        let mut s = FastsimSolver::new();
+        let c = contact_with(0.006, 0.004, 1e5, 0.3);
+        s.solve(&c, &creep(1e-3, 0.0, 0.0), &opts(10, 8)).unwrap();
+        let m = s.map();
+        for k in [0, 17, 79] {
+            assert_eq!(m.element_at(m.x[k], m.y[k]), Some(k));
+        }
+        assert_eq!(m.element_at(0.0061, 0.0), None);
+        assert_eq!(m.element_at(0.0, -0.0041), None);
+        assert_eq!(m.element_at(f64::NAN, 0.0), None);
+        let csv = m.to_csv();
+        assert_eq!(csv.lines().count(), 81);
+        assert!(!csv.contains("NaN") && !csv.contains("inf"));
+    }
+
+    #[test]
+    fn second_solve_on_same_grid_reuses_buffers() {
+        let mut s = FastsimSolver::new();
+        let o = opts(30, 20);
+        s.solve(&contact(), &creep(1e-3, 0.0, 0.0), &o).unwrap();
+        let (px_ptr, x_ptr) = (s.map().px.as_ptr(), s.map().x.as_ptr());
+        s.solve(&contact(), &creep(2e-3, 1e-4, 0.2), &o).unwrap();
+        assert_eq!(s.map().px.as_ptr(), px_ptr);
+        assert_eq!(s.map().x.as_ptr(), x_ptr);
+        assert_eq!(s.map().len(), 600);
+        assert!(s.map().is_consistent());
+    }
+
+    #[test]
+    fn huge_creepage_saturates_at_mu_n_without_nan() {
+        let mut s = FastsimSolver::new();
+        for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+            let o = FastsimOptions {
+                bound,
+                ..opts(7, 3)
+            };
+            let r = s.solve(&contact(), &creep(1.0, -1.0, 1000.0), &o).unwrap();
+            let f = r.fx.hypot(r.fy);
+            assert!(f.is_finite() && f <= 0.3e5 * (1.0 + 1e-12), "{f}");
+            assert!(r.slip_fraction > 0.9);
+        }
+    }
+
+    #[test]
+    fn extreme_ellipses_loads_and_friction_stay_finite() {
+        let mut s = FastsimSolver::new();
+        for (a, b) in [(1e-6, 1.0), (1.0, 1e-6), (1e-6, 1e-6), (1.0, 1.0)] {
+            for (n, mu) in [(1e-3, 1e-4), (1e7, 2.0)] {
+                for flexibility in [Flexibility::Three, Flexibility::One, Flexibility::Blended] {
+                    let c = contact_with(a, b, n, mu);
+                    let o = FastsimOptions {
+                        flexibility,
+                        ..opts(9, 4)
+                    };
+                    let r = s.solve(&c, &creep(0.5, -0.3, 700.0), &o).unwrap();
+                    for v in [
+                        r.fx,
+                        r.fy,
+                        r.mz,
+                        r.slip_fraction,
+                        r.friction_power_per_speed,
+                    ] {
+                        assert!(v.is_finite(), "{a} {b} {n} {mu} {flexibility:?}: {r:?}");
+                    }
+                    assert!(r.fx.hypot(r.fy) <= mu * n * (1.0 + 1e-9));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn pressure_sums_to_the_load_and_scale_is_near_one() {
+        let mut s = FastsimSolver::new();
+        s.solve(&contact(), &creep(1e-3, 0.0, 0.0), &opts(100, 100))
+            .unwrap();
+        let m = s.map();
+        let load: f64 = (0..m.len())
+            .map(|k| m.pressure[k] * m.dx[k] * m.dy[k])
+            .sum();
+        assert!((load - 1e5).abs() < 1e-8 * 1e5);
+        assert!(
+            (s.pressure_scale() - 0.99964).abs() < 1e-5,
+            "{}",
+            s.pressure_scale()
+        );
+    }
+
+    #[test]
+    fn options_deserialise_with_defaults_and_snake_case() {
+        let o: FastsimOptions =
+            serde_json::from_str(r#"{"nx": 20, "bound": "parabolic", "flexibility": "blended"}"#)
+                .unwrap();
+        assert_eq!(o.nx, 20);
+        assert_eq!(o.ny, 50);
+        assert_eq!(o.bound, TractionBound::Parabolic);
+        assert_eq!(o.flexibility, Flexibility::Blended);
+        assert!(serde_json::from_str::<FastsimOptions>(r#"{"nz": 1}"#).is_err());
+    }
+
+    #[test]
+    fn curve_rejects_a_scale_that_leaves_the_creepage_range() {
+        let mut s = FastsimSolver::new();
+        let (c, unit) = (contact(), creep(0.5, 0.0, 0.0));
+        let o = FastsimOptions::default();
+        let e = fastsim_curve(&mut s, &c, &unit, &o, &[1.0, 3.0]).unwrap_err();
+        assert_eq!(e.field(), "curve.scales[1]");
+        let e = fastsim_curve(&mut s, &c, &unit, &o, &[f64::NAN]).unwrap_err();
+        assert_eq!(e.field(), "curve.scales[0]");
+    }
+}

@@ -1,0 +1,249 @@
+//! The one per-element result of every grid method (FASTSIM, the exact
+//! theory): element centres, sizes, pressure, traction, slip, as
+//! struct-of-arrays. One CSV writer, one drawing, one hover look-up and
+//! one conversion to JavaScript serve every method.
+//!
+//! Layout: elements are stored row by row (rows of equal width dy, y
+//! increasing from -b), each row from the leading edge (x decreasing).
+//! FASTSIM's rows are its strips (nx elements each, dx per strip); the
+//! exact theory's are the grid rows inside the ellipse (dx = 2a/n).
+
+use serde::{Deserialize, Serialize};
+
+/// A contact patch cut into elements, with each element's state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ElementMap {
+    /// Registry key of the method that filled it (`fastsim`, `exact`).
+    pub model: String,
+    /// Elements per row of the grid (FASTSIM nx; the exact theory's n).
+    pub nx: usize,
+    /// Rows (FASTSIM ny; the exact theory's n).
+    pub ny: usize,
+    /// Semi-axis along rolling a \[m\].
+    pub a: f64,
+    /// Lateral semi-axis b \[m\].
+    pub b: f64,
+    /// Friction coefficient mu [-].
+    pub friction: f64,
+    /// Peak of the pressure used for the traction bound \[Pa\].
+    pub peak_pressure: f64,
+    /// Slipping share of the contact area [-].
+    pub slip_fraction: f64,
+    /// Element centre x \[m\].
+    pub x: Vec<f64>,
+    /// Element centre y \[m\].
+    pub y: Vec<f64>,
+    /// Element length dx \[m\].
+    pub dx: Vec<f64>,
+    /// Element width dy \[m\].
+    pub dy: Vec<f64>,
+    /// Pressure p_n at the centre \[Pa\].
+    pub pressure: Vec<f64>,
+    /// Traction on the wheel p_x \[Pa\].
+    pub px: Vec<f64>,
+    /// Traction on the wheel p_y \[Pa\].
+    pub py: Vec<f64>,
+    /// 1 where the element slips, 0 in adhesion.
+    pub slip: Vec<u8>,
+    /// Slip s_x per unit rolling speed [-].
+    pub sx: Vec<f64>,
+    /// Slip s_y per unit rolling speed [-].
+    pub sy: Vec<f64>,
+}
+
+/// One element, for a hover read-out.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Element {
+    /// Centre x \[m\].
+    pub x: f64,
+    /// Centre y \[m\].
+    pub y: f64,
+    /// Length dx \[m\].
+    pub dx: f64,
+    /// Width dy \[m\].
+    pub dy: f64,
+    /// Pressure \[Pa\].
+    pub pressure: f64,
+    /// Traction p_x \[Pa\].
+    pub px: f64,
+    /// Traction p_y \[Pa\].
+    pub py: f64,
+    /// |p| / (mu p_n) [-] (0 where p_n = 0).
+    pub traction_ratio: f64,
+    /// True in slip.
+    pub slipping: bool,
+    /// Slip s_x per unit rolling speed [-].
+    pub sx: f64,
+    /// Slip s_y per unit rolling speed [-].
+    pub sy: f64,
+}
+
+impl ElementMap {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// True before a solve.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Empties the arrays and sets the header, keeping the allocations.
+    pub fn reset(&mut self, model: &str, nx: usize, ny: usize, a: f64, b: f64) {
+        self.model.clear();
+        self.model.push_str(model);
+        (self.nx, self.ny, self.a, self.b) = (nx, ny, a, b);
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.dx,
+            &mut self.dy,
+            &mut self.pressure,
+            &mut self.px,
+            &mut self.py,
+            &mut self.sx,
+            &mut self.sy,
+        ] {
+            v.clear();
+        }
+        self.slip.clear();
+    }
+
+    /// Appends one element (geometry and pressure; the state is zero).
+    pub fn push_element(&mut self, x: f64, y: f64, dx: f64, dy: f64, pressure: f64) {
+        self.x.push(x);
+        self.y.push(y);
+        self.dx.push(dx);
+        self.dy.push(dy);
+        self.pressure.push(pressure);
+        self.px.push(0.0);
+        self.py.push(0.0);
+        self.sx.push(0.0);
+        self.sy.push(0.0);
+        self.slip.push(0);
+    }
+
+    /// True when every array has the length of `x`.
+    pub fn is_consistent(&self) -> bool {
+        let n = self.x.len();
+        [
+            &self.y,
+            &self.dx,
+            &self.dy,
+            &self.pressure,
+            &self.px,
+            &self.py,
+            &self.sx,
+            &self.sy,
+        ]
+        .iter()
+        .all(|v| v.len() == n)
+            && self.slip.len() == n
+    }
+
+    /// The map as CSV, one line per element: centre x, y \[m\], size dx, dy
+    /// \[m\], pressure \[Pa\], traction px, py \[Pa\], slipping (0/1), slip per
+    /// unit rolling speed sx, sy [-].
+    pub fn to_csv(&self) -> String {
+        let mut out = String::with_capacity(96 * (self.len() + 1));
+        out.push_str("x_m,y_m,dx_m,dy_m,pressure_pa,px_pa,py_pa,slipping,sx,sy\n");
+        for k in 0..self.len() {
+            // + 0.0: no "-0" in the file.
+            out.push_str(&format!(
+                "{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e}\n",
+                self.x[k],
+                self.y[k],
+                self.dx[k],
+                self.dy[k],
+                self.pressure[k],
+                self.px[k] + 0.0,
+                self.py[k] + 0.0,
+                self.slip[k],
+                self.sx[k] + 0.0,
+                self.sy[k] + 0.0
+            ));
+        }
+        out
+    }
+
+    /// The index of the element whose rectangle holds (x, y) \[m\], if any.
+    pub fn element_at(&self, x: f64, y: f64) -> Option<usize> {
+        if self.is_empty() || !self.is_consistent() || !(x.is_finite() && y.is_finite()) {
+            return None;
+        }
+        // The row: the first element whose row reaches above y.
+        let start = self.y.partition_point(|&yc| yc + 0.5 * self.dy[0] < y);
+        if start >= self.len() {
+            return None;
+        }
+        let yc = self.y[start];
+        if (y - yc).abs() > 0.5 * self.dy[start] {
+            return None;
+        }
+        let end = start + self.y[start..].partition_point(|&v| v == yc);
+        // Within the row, x decreases from the leading edge.
+        let row = &self.x[start..end];
+        let k = start + row.partition_point(|&xc| xc - 0.5 * self.dx[start] > x);
+        (k < end && (x - self.x[k]).abs() <= 0.5 * self.dx[k]).then_some(k)
+    }
+
+    /// Element `k`, or None out of range.
+    pub fn element(&self, k: usize) -> Option<Element> {
+        if k >= self.len() || !self.is_consistent() {
+            return None;
+        }
+        let bound = self.friction * self.pressure[k];
+        Some(Element {
+            x: self.x[k],
+            y: self.y[k],
+            dx: self.dx[k],
+            dy: self.dy[k],
+            pressure: self.pressure[k],
+            px: self.px[k],
+            py: self.py[k],
+            traction_ratio: if bound > 0.0 {
+                self.px[k].hypot(self.py[k]) / bound
+            } else {
+                0.0
+            },
+            slipping: self.slip[k] != 0,
+            sx: self.sx[k],
+            sy: self.sy[k],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two rows of a 2 x 3 grid over a = 3, b = 1, with rows of different
+    /// lengths as in FASTSIM.
+    fn sample() -> ElementMap {
+        let mut m = ElementMap::default();
+        m.reset("fastsim", 3, 2, 3.0, 1.0);
+        m.friction = 0.5;
+        for (y, a) in [(-0.5, 3.0), (0.5, 1.5)] {
+            let dx = 2.0 * a / 3.0;
+            for i in 0..3 {
+                m.push_element(a - (i as f64 + 0.5) * dx, y, dx, 1.0, 1.0);
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn element_at_finds_the_rectangle_holding_the_point() {
+        let m = sample();
+        assert_eq!(m.element_at(2.9, -0.9), Some(0));
+        assert_eq!(m.element_at(-2.9, -0.1), Some(2));
+        assert_eq!(m.element_at(0.0, 0.5), Some(4));
+        assert_eq!(m.element_at(1.4, 0.7), Some(3));
+        assert_eq!(m.element_at(1.6, 0.7), None, "beyond the short row");
+        assert_eq!(m.element_at(0.0, 1.1), None);
+        assert_eq!(m.element_at(f64::NAN, 0.0), None);
+        assert!(m.is_consistent() && m.len() == 6);
+        assert!(m.element(4).unwrap().traction_ratio == 0.0 && m.element(6).is_none());
+    }
+}
