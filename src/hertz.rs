@@ -263,7 +263,7 @@ fn solution(
 ///
 /// The semi-axis is longer along the smaller curvature: a > b when A < B.
 /// A = B gives the circle a = (3 N R / (4 E*))^(1/3), R = 1/(2A), exactly.
-/// Relative accuracy of a, b, p0 about 1e-14 over the whole ratio range
+/// Relative accuracy of a, b, p0 within 1e-15 over the whole ratio range
 /// (tests/hertz_reference.rs, against mpmath at 30 digits).
 ///
 /// # Errors

@@ -171,8 +171,9 @@ fn rel(x: f64, r: f64) -> f64 {
 
 #[test]
 fn semi_axes_and_pressure_match_mpmath_over_the_whole_ratio_range() {
-    // Claim: a, b, p0 within 1e-12 relative of the 30-digit mpmath solution
-    // (the brief asks for 1e-6); measured max ~1e-15 (printed with --nocapture).
+    // Claim (README, src/hertz.rs): a, b, p0 within 1e-15 relative of the
+    // 30-digit mpmath solution (tests/data/hertz_reference.py); the
+    // approach too. Measured worst 5.0e-16 (printed with --nocapture).
     let m = steel();
     let mut worst = 0.0f64;
     for &(ca, cb, a, b, p0, delta) in &REFERENCE {
@@ -184,7 +185,7 @@ fn semi_axes_and_pressure_match_mpmath_over_the_whole_ratio_range() {
             rel(s.approach, delta),
         ];
         for e in errs {
-            assert!(e < 1e-12, "A = {ca}, B = {cb}: errors {errs:?}");
+            assert!(e < 1e-15, "A = {ca}, B = {cb}: errors {errs:?}");
             worst = worst.max(e);
         }
         assert!((s.mean_pressure - 2.0 / 3.0 * s.max_pressure).abs() < 1e-12 * p0);

@@ -9,10 +9,12 @@
 //!   theory limit (c33, a/b -> 0).
 //! - Seed 003's closed forms, evaluated with scipy's adaptive quadrature
 //!   (`scipy.integrate.quad`, epsrel 1e-14) of B, C, D and with the seed's
-//!   unsimplified c33 formula; values pasted below.
+//!   unsimplified c33 formula; values pasted below, made by
+//!   tests/data/kalker_reference.py.
 //! - The library's Table method re-implemented in Python with
 //!   `scipy.interpolate.CubicSpline(bc_type="natural")` (checks the
-//!   implementation, not the physics).
+//!   implementation, not the physics); values pasted below, made by
+//!   tests/data/kalker_reference.py (which checks them on every run).
 
 use railcontact::kalker::{
     kalker_asymptote, kalker_coefficients, kalker_coefficients_with, KalkerCoefficients,
@@ -372,7 +374,7 @@ fn trends_beyond_the_table_hold_to_the_documented_extent() {
     // Documented on kalker_coefficients: c23 keeps falling; c22 and c11
     // (nu <= 1/4) move against the trend by < 0.01% / 0.07% where they
     // settle onto their constant a/b -> 0 limits; c33 below b/a = 0.06
-    // dips by up to 4.2% (nu near 1/4), where the table's c33 and the
+    // dips by up to 4.1% (nu near 1/4), where the table's c33 and the
     // unverified b/a -> 0 limit disagree.
     let xs: Vec<f64> = (0..=2000)
         .map(|i| 0.01 * 1e4f64.powf(i as f64 / 2000.0))
@@ -388,16 +390,17 @@ fn trends_beyond_the_table_hold_to_the_documented_extent() {
         }
     }
     println!("trend violations over 0.01..100: {worst:?}");
-    assert!(worst[0] < 7e-4 && worst[1] < 1e-4 && worst[2] == 0.0 && worst[3] < 0.042);
+    assert!(worst[0] < 7e-4 && worst[1] < 1e-4 && worst[2] == 0.0 && worst[3] < 0.0415);
 }
 
 #[test]
 fn handbook_fit_error_is_within_its_documented_figures() {
     // Documented (KalkerMethod::HandbookFit): vs the Table at nu = 0.28,
-    // max |rel. error| 1.6/3.6/4.4% on 0.1..10, 7.7/10.3/20.9% on 1/25..25.
+    // max |rel. error| 1.6/3.6/4.4% on 0.1..10, 7.7/10.3/20.9% on 1/25..25
+    // (bounds: the stated figure plus half a unit of its last digit).
     let ranges: [(f64, f64, [f64; 3]); 2] = [
-        (0.1, 10.0, [0.016, 0.037, 0.045]),
-        (0.04, 25.0, [0.078, 0.104, 0.21]),
+        (0.1, 10.0, [0.0165, 0.0365, 0.0445]),
+        (0.04, 25.0, [0.0775, 0.1035, 0.2095]),
     ];
     for (lo, hi, bound) in ranges {
         let mut worst = [0.0f64; 3];
@@ -545,11 +548,12 @@ fn closed_form_matches_quadrature_of_seed_003() {
 #[test]
 fn closed_form_error_is_within_its_documented_figures() {
     // Documented (KalkerMethod::ClosedForm): max |rel. error| over the 19
-    // rows, per nu = 0, 1/4, 1/2 and coefficient.
+    // rows, per nu = 0, 1/4, 1/2 and coefficient (bounds: the stated
+    // figure plus half a unit of its last digit).
     let bound: [[f64; 4]; 3] = [
-        [0.27, 0.27, 0.004, 0.93],
-        [0.28, 0.27, 0.29, 0.85],
-        [0.29, 0.27, 0.54, 0.46],
+        [0.2665, 0.2665, 0.0035, 0.9225],
+        [0.2725, 0.2665, 0.2895, 0.8445],
+        [0.2895, 0.2675, 0.5385, 0.4595],
     ];
     for (j, &nu) in TABLE_NU.iter().enumerate() {
         let mut worst = [0.0f64; 4];

@@ -49,7 +49,7 @@ fn has_spin(law: Law) -> bool {
 /// One reference point: (xi, eta, phi [rad/m], Fx [N], Fy [N]).
 type Row = (f64, f64, f64, f64, f64);
 
-/// Values from the script below (mpmath, mp.dps = 40), an independent
+/// Values from tests/data/laws_reference.py (mpmath, mp.dps = 40), an independent
 /// transcription of the formulas: Handbook eqs 4.23-4.26 for the heuristic
 /// laws, SHE 1983, Polach 1999 with the published delta-form of K_M and the
 /// -(9/16) a Q mu K_M [1 + 6.3(1 - e^(-a/b))] phi / s_C spin force (not the
@@ -99,33 +99,8 @@ const REFERENCE: [(&str, [Row; 4]); 8] = [
         (0.0, 0.0005, 3.0, 0.0, -16796.12504870185)]),
 ];
 
-// The script (Python 3, mpmath 1.x), kept here so the numbers can be
-// regenerated:
-//
-//   from mpmath import mp, mpf, sqrt, exp, atan, pi, hypot
-//   mp.dps = 40
-//   G=mpf('8.2e10'); a=mpf('0.006'); b=mpf('0.004'); c=sqrt(a*b)
-//   c11=mpf('4.54'); c22=mpf('4.21'); c23=mpf('1.95'); N=mpf('8e4'); mu0=mpf('0.35'); V=20
-//   lin = lambda xi,eta,phi: (-G*c*c*c11*xi, -G*c*c*c22*eta, -G*c**3*c23*phi)
-//   def heur(g, xi, eta, phi, spin=False):          # F = mu N g(|l|/mu N) along l
-//       lx, ly, ls = lin(xi, eta, phi); ly = ly + ls if spin else ly
-//       l = hypot(lx, ly); F = mu0*N*g(l/(mu0*N)) if l else 0
-//       return (F*lx/l, F*ly/l) if l else (0, 0)
-//   vj = lambda u: u - u**2/3 + u**3/27 if u < 3 else 1;  ex = lambda u: 1 - exp(-u)
-//   th = mp.tanh;  at = lambda u: 2/pi*atan(pi*u/2)
-//   def KM(e): d=(e*e-1)/(e*e+1); return e*(d**3/3-d**2/2+mpf(1)/6)-sqrt((1-d*d)**3)/3
-//   def polach(xi, eta, phi, kA=1, kS=1, A=1, B=0):
-//       s = hypot(xi, eta); mu = mu0*((1-A)*exp(-B*V*s)+A); Q = N; fx = fy = 0
-//       if s:
-//           cjj = sqrt((c11*xi/s)**2+(c22*eta/s)**2); eps = G*pi*a*b*cjj*s/(4*Q*mu)
-//           F = 2*Q*mu/pi*(kA*eps/(1+(kA*eps)**2)+atan(kS*eps)); fx, fy = -F*xi/s, -F*eta/s
-//       if phi:
-//           syc = eta+phi*a if abs(eta+phi*a) > abs(eta) else eta; sC = hypot(xi, syc)
-//           K = 1+mpf('6.3')*(1-exp(-a/b)); epsM = mpf(8)/3*G*b*sqrt(a*b)/(Q*mu)*c23*sC/K
-//           fy = fy + mpf(9)/16*a*Q*mu*KM(abs(epsM))*K*phi/sC   # minus Polach's F_yS
-//       m = hypot(fx, fy)
-//       return (fx*mu*Q/m, fy*mu*Q/m) if m > mu*Q else (fx, fy)
-//   dry: polach(..., 1, 0.4, 0.4, 0.6); wet: polach(..., 0.3, 0.1, 0.4, 0.2)
+// Made by tests/data/laws_reference.py (python3, mpmath), which prints
+// this table and checks the pasted numbers against its own.
 
 fn law_and_params(key: &str) -> (Law, LawParams) {
     match key {
@@ -159,7 +134,8 @@ fn reference_values_match_mpmath_transcription_of_the_papers() {
 
 /// Relative slope error against Kalker's linear theory at a creepage so
 /// small that the reduced creepage is about 3e-6 (xi, eta = 1e-8) or the
-/// spin force about 1e-6 of mu N (phi = 1e-4 rad/m).
+/// linear spin force about 7e-6 of mu N (phi = 1e-5 rad/m): the cubic laws
+/// then differ from their slope by u/3, about 1e-6 and 2e-6.
 fn slope_errors(law: Law, params: &LawParams) -> Vec<(&'static str, f64)> {
     let reduction = if law == Law::Polach2005 {
         (params.polach2005.k_a + params.polach2005.k_s) / 2.0
@@ -172,7 +148,7 @@ fn slope_errors(law: Law, params: &LawParams) -> Vec<(&'static str, f64)> {
     for (axis, cr, factor) in [
         ("xi", Creepage::new(1e-8, 0.0, 0.0).unwrap(), reduction),
         ("eta", Creepage::new(0.0, 1e-8, 0.0).unwrap(), reduction),
-        ("phi", Creepage::new(0.0, 0.0, 1e-4).unwrap(), 1.0),
+        ("phi", Creepage::new(0.0, 0.0, 1e-5).unwrap(), 1.0),
     ] {
         if axis == "phi" && !has_spin(law) {
             continue;
@@ -193,9 +169,10 @@ fn slope_errors(law: Law, params: &LawParams) -> Vec<(&'static str, f64)> {
 
 #[test]
 fn slope_at_zero_creepage_is_kalker_linear_theory_for_every_law() {
-    // Claim: within 0.5 % of Kalker's linear theory (Polach 2005: of
-    // (kA + kS)/2 times it, the paper's initial-slope reduction; its spin
-    // term is not reduced). Measured errors are printed (--nocapture).
+    // Claim (README, "Physics and sources"): slope = linear theory to
+    // < 2e-5 (Polach 2005: (kA + kS)/2 times it, the paper's initial-slope
+    // reduction; its spin term is not reduced). Measured errors are
+    // printed (--nocapture): at most 2.2e-6.
     for law in ALL_LAWS {
         let sets: Vec<LawParams> = if law == Law::Polach2005 {
             vec![
@@ -208,7 +185,7 @@ fn slope_at_zero_creepage_is_kalker_linear_theory_for_every_law() {
         for p in sets {
             for (axis, err) in slope_errors(law, &p) {
                 eprintln!("slope error {:>20} {axis:>3}: {err:.2e}", law.name());
-                assert!(err < 5e-3, "{} {axis}: {err}", law.name());
+                assert!(err < 2e-5, "{} {axis}: {err}", law.name());
             }
         }
     }
