@@ -124,30 +124,30 @@ fn check_table(m: [f64; 5], k: &KalkerCoefficients, tol: [f64; 4], what: &str) {
 
 /// Kalker 1990, Table E3, b/a = 1, nu = 1/4: c11 4.12, c22 3.67,
 /// c23 1.47, c33 1.19. Measured on the 60 x 60 grid, second-order scheme
-/// (module docs): -0.9 %, -0.8 %, -1.3 %, -1.5 %; claim 2 %. (On finer
+/// (module docs): -0.9 %, -0.8 %, -1.3 %, -1.5 %; claim (README) 1.6 %. (On finer
 /// grids the values settle 0.5 to 1.3 % below the table: c33 1.1738 at
 /// n = 120, where the first-order scheme also extrapolates to 1.18.)
 #[test]
 fn linear_coefficients_circle_n60_match_kalker_table() {
     let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
     let m = measured_coefficients(&mut ExactSolver::new(), 0.006, 0.006, 0.25, 60);
-    check_table(m, &k, [0.02; 4], "b/a 1, nu 0.25, n 60");
+    check_table(m, &k, [0.016; 4], "b/a 1, nu 0.25, n 60");
 }
 
 /// b/a = 2 (a/b = 0.5 row of Table E3, nu = 1/4: c11 3.62, c22 3.01,
 /// c23 0.929, c33 1.93) and b/a = 0.5 (c11 5.10, c22 4.90, c23 2.62,
 /// c33 0.819) on the 60 x 60 grid, second-order scheme. Measured:
 /// b/a = 2: -0.6 %, -0.7 %, -1.3 %, -0.7 %; b/a = 0.5: -0.7 %, -0.5 %,
-/// -0.8 %, -0.8 %. Claim 2 %.
+/// -0.8 %, -0.8 %. Claim (README) 1.6 %.
 #[test]
 fn linear_coefficients_other_ellipses_n60_match_kalker_table() {
     let mut s = ExactSolver::new();
     let k = kalker_coefficients_tabulated(2.0, 0.25).unwrap();
     let m = measured_coefficients(&mut s, 0.0042426, 0.0084853, 0.25, 60);
-    check_table(m, &k, [0.02; 4], "b/a 2, nu 0.25, n 60");
+    check_table(m, &k, [0.016; 4], "b/a 2, nu 0.25, n 60");
     let k = kalker_coefficients_tabulated(0.5, 0.25).unwrap();
     let m = measured_coefficients(&mut s, 0.0084853, 0.0042426, 0.25, 60);
-    check_table(m, &k, [0.02; 4], "b/a 0.5, nu 0.25, n 60");
+    check_table(m, &k, [0.016; 4], "b/a 0.5, nu 0.25, n 60");
 }
 
 /// Slender ellipses, b/a = 0.2 and 5 (Table E3, nu = 1/4: 7.78, 8.14,
@@ -280,11 +280,11 @@ fn contact_user_guide_results() {
         let r2 = s.solve(&fastsim, &o).unwrap();
         let fy = r2.fy / (0.3 * 82_000.0);
         println!("{scheme:?}: fastsim example Fy/(mu N) {fy} (CONTACT -0.61)");
-        assert!(r2.converged && (fy + 0.61).abs() < 0.005, "{fy}");
+        assert!(r2.converged && (fy + 0.61).abs() < 0.0022 * 0.61, "{fy}");
         match scheme {
-            ExactScheme::FirstOrder => assert!(rel(r.fx, -247.0) < 0.005, "{}", r.fx),
+            ExactScheme::FirstOrder => assert!(rel(r.fx, -247.0) < 0.0011, "{}", r.fx),
             ExactScheme::SecondOrder => {
-                assert!(rel(r.fx, -247.0) < 0.025, "{}", r.fx);
+                assert!(rel(r.fx, -247.0) < 0.019, "{}", r.fx);
                 assert!(rel(r.fx, linear) < 0.005, "{} vs {linear}", r.fx);
             }
         }

@@ -59,13 +59,13 @@
 //!   slip, solve again from there. Iterating on B + C directly diverges in
 //!   partial slip (measured), and a second pass moves the forces by 1e-5
 //!   to 1e-3 only. The gain is largest where the first-order error is:
-//!   c33 at n = 60 is within 1.4 % of Kalker's table for b/a = 0.5, 1, 2
+//!   c33 at n = 60 is within 1.6 % of Kalker's table for b/a = 0.5, 1, 2
 //!   instead of +8.6 %, +2.3 %, +1.5 % (tables below), and the
 //!   slip-power sum converges at second order. `first_order` is Kalker's
 //!   scheme as CONTACT has it, including CONTACT's evaluation of the spin
 //!   term dx/6 towards the leading edge (`facphi` = 1/6, CONTACT user
 //!   guide, "rig_shift_roll"): it reproduces CONTACT's published results
-//!   to 0.1 % (tests/exact_reference.rs) and costs half as much.
+//!   to 0.11 % (tests/claims_exact.rs) and costs half as much.
 //! - Coulomb's law per element (Kalker 1990, ch. 5): adhesion where
 //!   |p| <= mu p_n and s = 0; slip where |p| = mu p_n and p = -mu p_n
 //!   s/|s| (the traction on the wheel opposes the wheel's slip). With
@@ -213,7 +213,7 @@
 //! (First order: c23 from Fy(phi) / from Mz(eta); CONTACT's dx/6 shift of
 //! the spin term separates them by c22 dx/(6 c).)
 //!
-//! So at n = 60 the second-order scheme is within 1.5 % of Table E3 for
+//! So at n = 60 the second-order scheme is within 1.6 % of Table E3 for
 //! every coefficient and the three shapes (c11 -0.6..-0.9 %, c22
 //! -0.5..-0.8 %, c23 -0.8..-1.3 %, c33 -0.7..-1.5 %), and it changes by
 //! less than 0.5 % from n = 40 to 120 once the area wiggle is allowed
@@ -293,7 +293,7 @@
 //! FX = -247.0 N, and its FASTSIM example (a = 8, b = 4 mm, Fn = 82 kN,
 //! mu = 0.3, eta = -6.25e-4, phi = 0.625 rad/m, 40 x 40)
 //! Fy/(mu Fn) = -0.61. On n = 40 the first-order scheme (CONTACT's
-//! discretisation) gives -246.7 N and -0.6098, the second-order scheme
+//! discretisation) gives -246.7 N and -0.6097, the second-order scheme
 //! -242.5 N and -0.6087 (the linear theory from Table E3, interpolated to
 //! nu = 0.28, gives -243.1 N: the second-order scheme is the closer to
 //! the converged continuum, as above). CONTACT solves the discrete normal
