@@ -49,7 +49,11 @@
 //!   (dx/2), then from centre to centre (dx), with the spin term taken at
 //!   the middle of each step, so the unsaturated tractions at the centres
 //!   are the exact simplified-theory values and the totals (midpoint rule)
-//!   are second-order accurate.
+//!   are second-order accurate without slip (observed order 2.00 on 50 to
+//!   400 elements per side). In partial slip the stick-slip line cuts the
+//!   elements irregularly and Fy, Mz and the friction power converge at
+//!   first order only (observed 1.0 to 1.1 for Fy and W/V in the
+//!   reference case below; tests/claims_fastsim.rs).
 //! - The pressure is the Hertz ellipsoid p0 sqrt(1 - x^2/a^2 - y^2/b^2),
 //!   p0 = 3N/(2 pi a b) ([`TractionBound::Elliptic`], default) or Kalker's
 //!   parabola 2N/(pi a b) (1 - x^2/a^2 - y^2/b^2)
@@ -86,15 +90,19 @@
 //!   where the bound is zero and the stored elastic energy L p^2/2 is
 //!   released by slip. This makes the discrete sum satisfy the energy
 //!   identity of the continuum (W/V = work of the creep forces, see below)
-//!   and converge at second order; summing p . s at the centres alone
+//!   and converge, at first order with the elliptic bound (observed 0.98,
+//!   0.99 even without slip: the energy released at the trailing edge is
+//!   resolved to one element) and at second order with the parabolic one
+//!   (1.94, 1.95 for pure xi); summing p . s at the centres alone
 //!   would miss up to 4 % on 400 x 400.
 //!
 //! # Measured accuracy
 //!
 //! Linear regime (no element slipping; 200 x 200, Kalker's nu = 0.25
 //! coefficients, b/a = 0.2, 0.5, 1, 2, 5; tests/fastsim_reference.rs):
-//! Fx(xi), Fy(eta), Fy(phi) reproduce c11, c22, c23 to better than 2e-5
-//! relative (the midpoint rule across strips errs by 1/(2 ny^2)).
+//! Fx(xi), Fy(eta), Fy(phi) reproduce c11, c22, c23 to better than 1.4e-5
+//! relative (the midpoint rule across strips errs by 1/(2 ny^2) =
+//! 1.25e-5; c23 1.33e-5).
 //! FASTSIM's moment is not Kalker's: the simplified theory gives the
 //! closed forms Mz(eta) = (3 pi/32) G c22 a^2 b eta and
 //! Mz(phi) = -(32/(15 pi)) G c23 a^(1/2) b^(7/2) phi, i.e. the ratios to
@@ -125,8 +133,8 @@
 //! to 0.1 % by n = 100; Mz converges slowest (0.06 % from 200 to 400).
 //!
 //! Continuum check (pure xi, where the simplified theory has closed forms
-//! per strip): on 400 x 400 Fx is within 9e-5 of the continuum value for
-//! xi = 5e-4..4e-3 (both bounds), the slip fraction within 1.1e-3 and W/V
+//! per strip): on 400 x 400 Fx is within 9.1e-5 of the continuum value for
+//! xi = 5e-4..4e-3 (both bounds), the slip fraction within 1.2e-3 and W/V
 //! within 2e-4 (tests/fastsim_reference.rs). The friction power obeys the
 //! energy identity W/V = -(Fx xi + Fy eta + Mz phi) to 1e-3 (without spin
 //! for three flexibilities: with L3 != L1, L2 the spin enters the march as

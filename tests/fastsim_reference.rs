@@ -63,8 +63,8 @@ fn rel(x: f64, reference: f64) -> f64 {
 
 /// Linear theory: with no element slipping, Fx(xi), Fy(eta), Fy(phi) give
 /// back c11, c22, c23 (Kalker 1990, Table E3, nu = 0.25) for both bounds.
-/// The claim 2e-5 is the midpoint rule across strips, 1/(2 ny^2) = 1.25e-5
-/// at ny = 200, plus rounding.
+/// The claim 1.4e-5 (README, fastsim docs) is the midpoint rule across
+/// strips, 1/(2 ny^2) = 1.25e-5 at ny = 200 (c23: 1.33e-5 measured).
 #[test]
 fn linear_theory_coefficients_recovered_for_several_b_over_a() {
     for b_over_a in [0.2, 0.5, 1.0, 2.0, 5.0] {
@@ -88,9 +88,9 @@ fn linear_theory_coefficients_recovered_for_several_b_over_a() {
                 c22 / k.c22 - 1.0,
                 c23 / k.c23 - 1.0
             );
-            assert!(rel(c11, k.c11) < 2e-5, "c11 {c11} vs {}", k.c11);
-            assert!(rel(c22, k.c22) < 2e-5, "c22 {c22} vs {}", k.c22);
-            assert!(rel(c23, k.c23) < 2e-5, "c23 {c23} vs {}", k.c23);
+            assert!(rel(c11, k.c11) < 1.4e-5, "c11 {c11} vs {}", k.c11);
+            assert!(rel(c22, k.c22) < 1.4e-5, "c22 {c22} vs {}", k.c22);
+            assert!(rel(c23, k.c23) < 1.4e-5, "c23 {c23} vs {}", k.c23);
         }
     }
 }
@@ -120,8 +120,8 @@ fn spin_moment_follows_the_simplified_theory_not_c33() {
             "b/a {b_over_a}: Mz(eta)/linear {ratio_23:.4}, Mz(phi)/linear (c33) {ratio_33:.4}"
         );
         if b_over_a == 1.0 {
-            assert!((ratio_23 - 0.7353).abs() < 2e-4);
-            assert!((ratio_33 - 0.8389).abs() < 2e-4);
+            assert!((ratio_23 - 0.7353).abs() < 5e-5);
+            assert!((ratio_33 - 0.8389).abs() < 5e-5);
         }
     }
 }
@@ -134,8 +134,9 @@ fn spin_moment_follows_the_simplified_theory_not_c33() {
 /// g = xi/L1, Fx = -(4a^2 b/3)[g (1-r)^2/2 + (mu p0/a)((r sqrt(1-r^2) +
 /// asin r)/2 + pi/4)], slip fraction (1+r)/2; parabolic bound: the strip
 /// integrals integrated over y with mpmath.quad; W/V = ∫ mu p_n s dA with
-/// s = xi + L1 mu dp_n/dx in the slip zone. Computed with mpmath (dps 30):
-/// (xi, bound, Fx [N], slip fraction, W/V [N]).
+/// s = xi + L1 mu dp_n/dx in the slip zone. Computed with mpmath (dps 30)
+/// by tests/data/fastsim_reference.py: (xi, bound, Fx [N], slip fraction,
+/// W/V [N]).
 const CONTINUUM: [(f64, TractionBound, f64, f64, f64); 10] = [
     (
         1e-4,
@@ -209,13 +210,13 @@ const CONTINUUM: [(f64, TractionBound, f64, f64, f64); 10] = [
     ),
 ];
 
-/// The 400 x 400 grid against the continuum: Fx within 2e-4 relative
-/// (measured at most 9e-5), except at xi = 1e-4 with the elliptic bound,
+/// The 400 x 400 grid against the continuum: Fx within 9.1e-5 relative
+/// (the fastsim docs' claim; measured at most 9.04e-5), except at xi = 1e-4 with the elliptic bound,
 /// where the continuum slip zone (0.1 % of the area) is thinner than one
 /// element, so the grid is fully adhesive: 1e-3 (measured 6.8e-4); slip
-/// fraction within 2e-3 absolute (measured 1.1e-3: the stick-slip point is
-/// resolved to one element); W/V within 1e-3 relative (measured 5.7e-4
-/// at xi = 1e-4, below 2e-4 elsewhere).
+/// fraction within 1.2e-3 absolute (measured 1.13e-3; the stick-slip point is resolved to
+/// one element); W/V within 2e-4 relative (measured 1.9e-4), 1e-3 at
+/// xi = 1e-4 (measured 5.7e-4).
 #[test]
 fn continuum_simplified_theory_pure_longitudinal() {
     let mut s = FastsimSolver::new();
@@ -229,10 +230,10 @@ fn continuum_simplified_theory_pure_longitudinal() {
             r.slip_fraction,
             r.friction_power_per_speed / power - 1.0
         );
-        let fx_tol = if xi < 2e-4 { 1e-3 } else { 2e-4 };
-        assert!(rel(r.fx, fx) < fx_tol);
-        assert!((r.slip_fraction - slip).abs() < 2e-3);
-        assert!(rel(r.friction_power_per_speed, power) < 1e-3);
+        let (fx_tol, w_tol) = if xi < 2e-4 { (1e-3, 1e-3) } else { (9.1e-5, 2e-4) };
+        assert!(rel(r.fx, fx) < fx_tol, "Fx {}", rel(r.fx, fx));
+        assert!((r.slip_fraction - slip).abs() < 1.2e-3, "slip {}", r.slip_fraction - slip);
+        assert!(rel(r.friction_power_per_speed, power) < w_tol);
     }
 }
 
@@ -260,7 +261,8 @@ fn large_creepage_saturates_at_mu_n() {
 
 /// Large creepage with spin approaches Coulomb full sliding on the Hertz
 /// pressure, F = -mu ∫ p_n w/|w| dA (w the rigid slip), computed with
-/// scipy.integrate.dblquad (epsrel 1e-10) in polar coordinates:
+/// scipy.integrate.dblquad (epsrel 1e-10) in polar coordinates
+/// (tests/data/fastsim_reference.py):
 /// (eta = 0.8, phi = 50 rad/m): Fy = -29571.505 N, Mz = -13.6406 N m;
 /// (xi = eta = 0.3, phi = 30 rad/m; the same for any common scale,
 /// here 0.9, 0.9, 90): Fx = Fy = -20823.605 N,
