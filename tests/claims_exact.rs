@@ -9,7 +9,9 @@ use serde_json::{json, Value};
 
 const G: f64 = 8.2e10;
 
-/// The `exact` section of the report for one case.
+/// The `exact` section of the report for one case (the case's fields
+/// spelled out: a struct for them would be one more type to adapt).
+#[allow(clippy::too_many_arguments)]
 fn exact(
     a: f64,
     b: f64,
@@ -46,7 +48,11 @@ fn coefficients(b_over_a: f64, nu: f64, n: usize, scheme: &str) -> [f64; 5] {
     let e = 1e-7;
     let solve = |cr: [f64; 3]| {
         let r = exact(a, b, nu, 1e5, 0.3, cr, n, 1e-12, scheme);
-        assert_eq!(r["slip_fraction"].as_f64().unwrap(), 0.0, "linear theory: no slip");
+        assert_eq!(
+            r["slip_fraction"].as_f64().unwrap(),
+            0.0,
+            "linear theory: no slip"
+        );
         r
     };
     let f = |r: &Value, k: &str| r[k].as_f64().unwrap();
@@ -100,12 +106,25 @@ fn first_order_c33_excess_n60_is_as_stated() {
         let (a, b) = (0.006 / f64::sqrt(ba), 0.006 * f64::sqrt(ba));
         let c = (a * b).sqrt();
         let e = 1e-7;
-        let r = exact(a, b, 0.25, 1e5, 0.3, [0.0, 0.0, e / c], 60, 1e-12, "first_order");
+        let r = exact(
+            a,
+            b,
+            0.25,
+            1e5,
+            0.3,
+            [0.0, 0.0, e / c],
+            60,
+            1e-12,
+            "first_order",
+        );
         assert_eq!(r["slip_fraction"].as_f64().unwrap(), 0.0);
         let c33 = -r["mz"].as_f64().unwrap() / (G * c.powi(4) * e / c);
         let excess = 100.0 * (c33 / table(ba)[4] - 1.0);
         println!("first order b/a {ba}: c33 {c33:.4}, {excess:+.2} % (claim +{claim} %)");
-        assert!((excess - claim).abs() <= half_unit, "b/a {ba}: {excess:+.3} %");
+        assert!(
+            (excess - claim).abs() <= half_unit,
+            "b/a {ba}: {excess:+.3} %"
+        );
     }
 }
 
@@ -118,10 +137,30 @@ fn first_order_c33_excess_n60_is_as_stated() {
 #[test]
 fn contact_user_guide_results_to_the_stated_percent() {
     for (scheme, tol_fx, tol_fy) in [("first_order", 0.11, 0.11), ("second_order", 1.9, 0.22)] {
-        let r = exact(6.3037e-3, 12.607e-3, 0.28, 106_700.0, 0.33, [1e-5, 0.0, 0.0], 40, 1e-9, scheme);
+        let r = exact(
+            6.3037e-3,
+            12.607e-3,
+            0.28,
+            106_700.0,
+            0.33,
+            [1e-5, 0.0, 0.0],
+            40,
+            1e-9,
+            scheme,
+        );
         let fx = r["fx"].as_f64().unwrap();
         let dx = 100.0 * (fx / -247.0 - 1.0).abs();
-        let r = exact(8e-3, 4e-3, 0.28, 82_000.0, 0.3, [0.0, -6.25e-4, 0.625], 40, 1e-9, scheme);
+        let r = exact(
+            8e-3,
+            4e-3,
+            0.28,
+            82_000.0,
+            0.3,
+            [0.0, -6.25e-4, 0.625],
+            40,
+            1e-9,
+            scheme,
+        );
         let fy = r["fy"].as_f64().unwrap() / (0.3 * 82_000.0);
         let dy = 100.0 * (fy / -0.61 - 1.0).abs();
         println!("{scheme}: FX {fx:.2} N ({dx:.3} %), Fy/(mu Fn) {fy:.5} ({dy:.3} %)");

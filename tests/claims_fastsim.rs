@@ -92,7 +92,12 @@ fn partial_slip_converges_at_first_order() {
 /// Fx is second order too (2.09, 2.10). Bands as in the tests above.
 #[test]
 fn friction_power_order_depends_on_the_bound() {
-    for p in orders("no slip", [1e-7, 0.0, 0.0], "elliptic", "friction_power_per_speed") {
+    for p in orders(
+        "no slip",
+        [1e-7, 0.0, 0.0],
+        "elliptic",
+        "friction_power_per_speed",
+    ) {
         assert!((0.8..=1.3).contains(&p), "elliptic W/V: order {p}");
     }
     for key in ["fx", "friction_power_per_speed"] {
@@ -125,7 +130,11 @@ fn convergence_table_entries_are_as_printed() {
     for (t, r) in table.iter().zip(&rows) {
         let close = |k: &str, want: f64, half: f64| {
             let got = get(r, k);
-            assert!((got - want).abs() <= half * (1.0 + 1e-9), "n {}: {k} {got} vs {want}", t.0);
+            assert!(
+                (got - want).abs() <= half * (1.0 + 1e-9),
+                "n {}: {k} {got} vs {want}",
+                t.0
+            );
         };
         close("fx", t.1, 0.05);
         close("fy", t.2, 0.05);
@@ -154,7 +163,11 @@ fn convergence_table_entries_are_as_printed() {
 fn moment_ratios_are_as_printed() {
     let mut below33 = Vec::new();
     let mut below23 = Vec::new();
-    for (ba, r23, r33) in [(1.0, 0.7353, 0.8389), (0.5, 0.7790, 0.7681), (2.0, 0.6748, 0.9246)] {
+    for (ba, r23, r33) in [
+        (1.0, 0.7353, 0.8389),
+        (0.5, 0.7790, 0.7681),
+        (2.0, 0.6748, 0.9246),
+    ] {
         let (a, b) = (0.006 / f64::sqrt(ba), 0.006 * f64::sqrt(ba));
         let c = (a * b).sqrt();
         let case = json!({
@@ -167,8 +180,14 @@ fn moment_ratios_are_as_printed() {
             .unwrap()["kalker"]
             .clone();
         let (c23, c33) = (get(&k, "c23"), get(&k, "c33"));
-        let m_eta = get(&fastsim(a, b, [0.0, 1e-7, 0.0], 200, "elliptic", "three"), "mz");
-        let m_phi = get(&fastsim(a, b, [0.0, 0.0, 1e-5], 200, "elliptic", "three"), "mz");
+        let m_eta = get(
+            &fastsim(a, b, [0.0, 1e-7, 0.0], 200, "elliptic", "three"),
+            "mz",
+        );
+        let m_phi = get(
+            &fastsim(a, b, [0.0, 0.0, 1e-5], 200, "elliptic", "three"),
+            "mz",
+        );
         let g23 = m_eta / (G * c.powi(3) * c23 * 1e-7);
         let g33 = -m_phi / (G * c.powi(4) * c33 * 1e-5);
         println!("b/a {ba}: {g23:.5} {g33:.5}");
@@ -195,7 +214,12 @@ fn moment_ratios_are_as_printed() {
 /// computed here from that description, to the printed digits.
 #[test]
 fn pressure_scale_factor_is_as_printed() {
-    for (n, want, half) in [(10, 0.9855, 5e-5), (50, 0.9989, 5e-5), (100, 0.99964, 5e-6), (400, 0.99996, 5e-6)] {
+    for (n, want, half) in [
+        (10, 0.9855, 5e-5),
+        (50, 0.9989, 5e-5),
+        (100, 0.99964, 5e-6),
+        (400, 0.99996, 5e-6),
+    ] {
         let nf = n as f64;
         let mut sum = 0.0; // sum of sqrt(1 - x^2/a^2 - y^2/b^2) dx dy / (a b)
         for j in 0..n {

@@ -230,9 +230,17 @@ fn continuum_simplified_theory_pure_longitudinal() {
             r.slip_fraction,
             r.friction_power_per_speed / power - 1.0
         );
-        let (fx_tol, w_tol) = if xi < 2e-4 { (1e-3, 1e-3) } else { (9.1e-5, 2e-4) };
+        let (fx_tol, w_tol) = if xi < 2e-4 {
+            (1e-3, 1e-3)
+        } else {
+            (9.1e-5, 2e-4)
+        };
         assert!(rel(r.fx, fx) < fx_tol, "Fx {}", rel(r.fx, fx));
-        assert!((r.slip_fraction - slip).abs() < 1.2e-3, "slip {}", r.slip_fraction - slip);
+        assert!(
+            (r.slip_fraction - slip).abs() < 1.2e-3,
+            "slip {}",
+            r.slip_fraction - slip
+        );
         assert!(rel(r.friction_power_per_speed, power) < w_tol);
     }
 }
