@@ -888,10 +888,13 @@ mod tests {
 
     #[test]
     fn out_of_range_spin_names_the_field() {
-        assert_eq!(Creepage::new(0.0, 0.0, 2000.0).unwrap_err().field(), "spin");
+        assert_eq!(
+            Creepage::new(0.0, 0.0, 2000.0).unwrap_err().field(),
+            "creepage.spin"
+        );
         assert_eq!(
             Creepage::new(f64::NAN, 0.0, 0.0).unwrap_err().field(),
-            "longitudinal"
+            "creepage.longitudinal"
         );
     }
 
@@ -948,7 +951,7 @@ mod tests {
         };
         assert_eq!(
             creepage_from_wheel_speeds(&k).unwrap_err().field(),
-            "left.longitudinal"
+            "left.creepage.longitudinal"
         );
     }
 }

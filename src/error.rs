@@ -40,6 +40,35 @@ impl InputError {
         }
     }
 
+    /// The offending value, for a range error.
+    pub fn value(&self) -> Option<f64> {
+        match self {
+            InputError::OutOfRange { value, .. } => Some(*value),
+            InputError::Invalid { .. } => None,
+        }
+    }
+
+    /// The allowed range in words, for a range error.
+    pub fn allowed(&self) -> Option<&str> {
+        match self {
+            InputError::OutOfRange { allowed, .. } => Some(allowed),
+            InputError::Invalid { .. } => None,
+        }
+    }
+
+    /// The error as plain data `{field, value, allowed, message}` (value
+    /// and allowed null for an error that is not about a range), the shape
+    /// in which it crosses to JavaScript.
+    pub fn to_data(&self) -> InputErrorData {
+        InputErrorData {
+            field: self.field().to_string(),
+            value: self.value().filter(|v| v.is_finite()),
+            value_text: self.value().map(|v| v.to_string()),
+            allowed: self.allowed().map(str::to_string),
+            message: self.to_string(),
+        }
+    }
+
     /// Prefixes the field path, e.g. `a` becomes `contact.semi_axes.a`.
     pub fn within(self, prefix: &str) -> Self {
         match self {
@@ -58,6 +87,21 @@ impl InputError {
             },
         }
     }
+}
+
+/// An [`InputError`] as plain data, for JSON and JavaScript.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct InputErrorData {
+    /// Dotted path of the input in the case.
+    pub field: String,
+    /// The value given, when it is a finite number (JSON has no NaN).
+    pub value: Option<f64>,
+    /// The value given as text (`NaN`, `inf` included), for range errors.
+    pub value_text: Option<String>,
+    /// The allowed range in words, for range errors.
+    pub allowed: Option<String>,
+    /// The whole message, as the CLI prints it.
+    pub message: String,
 }
 
 /// Checks `lo <= value <= hi` (inclusive bounds) and finiteness.

@@ -504,8 +504,14 @@ mod tests {
 
     #[test]
     fn zero_and_negative_sizes_are_rejected() {
-        assert_eq!(ContactEllipse::new(0.0, 0.01).unwrap_err().field(), "a");
-        assert_eq!(ContactEllipse::new(0.01, -1.0).unwrap_err().field(), "b");
-        assert!(check_normal_load(0.0).is_err());
+        assert_eq!(
+            ContactEllipse::new(0.0, 0.01).unwrap_err().field(),
+            "contact.semi_axes.a"
+        );
+        assert_eq!(
+            ContactEllipse::new(0.01, -1.0).unwrap_err().field(),
+            "contact.semi_axes.b"
+        );
+        assert!(limits::NORMAL_LOAD.check(0.0).is_err());
     }
 }

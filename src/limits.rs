@@ -79,7 +79,7 @@ pub fn format_bound(v: f64) -> String {
     let a = v.abs();
     if v == 0.0 {
         "0".into()
-    } else if (1e-3..1e4).contains(&a) {
+    } else if (1e-2..1e4).contains(&a) {
         // Shortest round-trip text, trimmed of float noise.
         let s = format!("{v}");
         if s.len() > 12 {
@@ -243,14 +243,15 @@ pub const SHEAR_MODULUS: Limit = shown(
     ),
     display("GPa", 1e9, 20.0, 120.0, 0.5),
 );
-/// Young's modulus E \[Pa\] (both bodies), instead of G.
+/// Young's modulus E \[Pa\] (both bodies), instead of G. The range keeps
+/// G = E / (2 (1 + nu)) within [`SHEAR_MODULUS`] for every nu.
 pub const YOUNGS_MODULUS: Limit = shown(
     with_default(
         range(
             Limit::base("material.youngs_modulus", "Young's modulus E", "E"),
             "Pa",
-            2e6,
-            3e12,
+            3e6,
+            2e12,
         ),
         2.1e11,
     ),

@@ -77,7 +77,7 @@ mod tests {
     fn incompressible_is_allowed_and_beyond_is_not() {
         assert!(Material::from_shear(8e10, 0.5).is_ok());
         let e = Material::from_shear(8e10, 0.51).unwrap_err();
-        assert_eq!(e.field(), "poisson_ratio");
+        assert_eq!(e.field(), "material.poisson_ratio");
         assert!(Material::from_shear(f64::NAN, 0.3).is_err());
         assert!(Material::from_shear(0.0, 0.3).is_err());
     }

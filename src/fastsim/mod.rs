@@ -307,11 +307,15 @@ mod tests {
     use crate::contact::Contact;
     use crate::creepage::Creepage;
     use crate::hertz::ContactEllipse;
+    use crate::kalker::kalker_coefficients_tabulated;
     use crate::material::Material;
 
+    /// Kalker's b/a = 1, nu = 1/4 coefficients on any ellipse (so that
+    /// the extreme ellipses need no coefficients of their own).
     fn contact_with(a: f64, b: f64, n: f64, mu: f64) -> Contact {
         let m = Material::from_shear(8.2e10, 0.25).unwrap();
-        Contact::new(m, ContactEllipse::new(a, b).unwrap(), n, mu).unwrap()
+        let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
+        Contact::with_coefficients(m, ContactEllipse::new(a, b).unwrap(), k, n, mu).unwrap()
     }
 
     fn contact() -> Contact {
@@ -341,6 +345,36 @@ mod tests {
         );
         assert!(s.solve(&c, &w, &opts(1000, 1)).is_ok());
         assert!(s.solve(&c, &w, &opts(1, 1000)).is_ok());
+    }
+
+    /// The checks of the former FASTSIM input now live in `Creepage::new`
+    /// and `Contact::new` / `Contact::with_coefficients`.
+    #[test]
+    fn nan_creepage_and_nonpositive_friction_are_typed_errors() {
+        let e = Creepage::new(f64::NAN, 0.0, 0.0).unwrap_err();
+        assert_eq!(e.field(), "creepage.longitudinal");
+        let e = Creepage::new(0.0, 0.0, f64::INFINITY).unwrap_err();
+        assert_eq!(e.field(), "creepage.spin");
+        let (m, e) = (*contact().material(), *contact().ellipse());
+        for mu in [0.0, -0.1, f64::NAN] {
+            let err = Contact::new(m, e, 1e5, mu).unwrap_err();
+            assert_eq!(err.field(), "friction");
+        }
+        let mut k = *contact().kalker();
+        k.c11 = 0.0;
+        let err = Contact::with_coefficients(m, e, k, 1e5, 0.3).unwrap_err();
+        assert_eq!(err.field(), "kalker.c11");
+        let bad = ContactEllipse { a: 0.006, b: f64::NAN };
+        let err = Contact::new(m, bad, 1e5, 0.3).unwrap_err();
+        assert_eq!(err.field(), "contact.semi_axes.b");
+        let g = Material {
+            shear_modulus: -1.0,
+            ..m
+        };
+        let err = Contact::new(g, e, 1e5, 0.3).unwrap_err();
+        assert_eq!(err.field(), "material.shear_modulus");
+        let err = Contact::new(m, e, 0.0, 0.3).unwrap_err();
+        assert_eq!(err.field(), "normal_load");
     }
 
     #[test]

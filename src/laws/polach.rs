@@ -311,13 +311,13 @@ mod tests {
         let mut p = Polach2005Params::DRY;
         p.k_s = 1.0; // kS > kA is allowed by neither the paper nor the bound
         p.k_a = 0.5;
-        assert_eq!(p.validate().unwrap_err().field(), "polach2005.k_s");
+        assert_eq!(p.validate().unwrap_err().field(), "laws.polach2005.k_s");
         let mut p = Polach2005Params::DRY;
         p.a_ratio = 0.0;
-        assert_eq!(p.validate().unwrap_err().field(), "polach2005.a_ratio");
+        assert_eq!(p.validate().unwrap_err().field(), "laws.polach2005.a_ratio");
         let mut p = Polach2005Params::WET;
         p.b = f64::NAN;
-        assert_eq!(p.validate().unwrap_err().field(), "polach2005.b");
+        assert_eq!(p.validate().unwrap_err().field(), "laws.polach2005.b");
         assert!(Polach2005Params::NONE.validate().is_ok());
     }
 

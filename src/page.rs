@@ -1,0 +1,1253 @@
+//! What the page shows, decided in the core so that the page owns no
+//! number: its inputs (with their ranges, units and sliders from
+//! [`crate::limits`]), the presets, the reading and writing of display
+//! values into a case (one parser for number boxes, sliders and URL keys),
+//! the note on what an imported case holds that the page cannot show, and
+//! every formatted output (tables, equations, read-outs).
+//!
+//! The page keeps the case as the CLI's JSON (SI units, every default
+//! filled in); an input changes one field of it; an untouched field keeps
+//! its value to the last bit, so a case imported and exported again
+//! evaluates to the same report.
+//!
+//! ```
+//! use railcontact::page::{display_text, set_input, preset_case};
+//! let mut case = preset_case(0).unwrap();
+//! assert_eq!(display_text(&case, "normal_load").unwrap(), "100");
+//! set_input(&mut case, "normal_load", "120.5").unwrap();
+//! assert_eq!(case["normal_load"], 120500.0);
+//! let e = set_input(&mut case, "normal_load", "-1").unwrap_err();
+//! assert_eq!(e.field(), "normal_load");
+//! ```
+
+use crate::case::{parse_case, ExactReport, Report};
+use crate::error::InputError;
+use crate::exact::ExactOptions;
+use crate::fastsim::FastsimOptions;
+use crate::laws::LawParams;
+use crate::limits::{self, Limit};
+use crate::map::Element;
+use crate::model::{ModelKind, MODELS};
+use serde::Serialize;
+use serde_json::{json, Value};
+
+/// When an input is shown.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum When {
+    /// Always.
+    Always,
+    /// When the contact is given this way (`shape`, `radii`, ...).
+    Contact(&'static str),
+    /// When the modulus is given as `youngs` or `shear`.
+    Modulus(&'static str),
+    /// When the exact theory is on.
+    Exact,
+}
+
+/// One input of the page: its URL key, the fieldset it sits in, when it is
+/// shown, and the quantity it edits.
+#[derive(Debug, Clone, Copy)]
+pub struct PageInput {
+    /// Key in the page's URL (`load`, `xi`, ...).
+    pub key: &'static str,
+    /// The fieldset (`contact`, `load`, `material`, `creepage`, `options`).
+    pub group: &'static str,
+    /// When it is shown.
+    pub when: When,
+    /// The quantity (field path, range, unit, slider).
+    pub limit: &'static Limit,
+}
+
+/// The page's inputs, in display order.
+pub const PAGE_INPUTS: &[PageInput] = &[
+    PageInput {
+        key: "ba",
+        group: "contact",
+        when: When::Contact("shape"),
+        limit: &limits::B_OVER_A,
+    },
+    PageInput {
+        key: "csum",
+        group: "contact",
+        when: When::Contact("shape"),
+        limit: &limits::CURVATURE_SUM,
+    },
+    PageInput {
+        key: "rw",
+        group: "contact",
+        when: When::Contact("radii"),
+        limit: &limits::WHEEL_ROLLING_RADIUS,
+    },
+    PageInput {
+        key: "rwt",
+        group: "contact",
+        when: When::Contact("radii"),
+        limit: &limits::WHEEL_TRANSVERSE_RADIUS,
+    },
+    PageInput {
+        key: "rrt",
+        group: "contact",
+        when: When::Contact("radii"),
+        limit: &limits::RAIL_TRANSVERSE_RADIUS,
+    },
+    PageInput {
+        key: "rrl",
+        group: "contact",
+        when: When::Contact("radii"),
+        limit: &limits::RAIL_LONGITUDINAL_RADIUS,
+    },
+    PageInput {
+        key: "ca",
+        group: "contact",
+        when: When::Contact("curvatures"),
+        limit: &limits::CURVATURE_A,
+    },
+    PageInput {
+        key: "cb",
+        group: "contact",
+        when: When::Contact("curvatures"),
+        limit: &limits::CURVATURE_B,
+    },
+    PageInput {
+        key: "sa",
+        group: "contact",
+        when: When::Contact("semi_axes"),
+        limit: &limits::SEMI_AXIS_A,
+    },
+    PageInput {
+        key: "sb",
+        group: "contact",
+        when: When::Contact("semi_axes"),
+        limit: &limits::SEMI_AXIS_B,
+    },
+    PageInput {
+        key: "load",
+        group: "load",
+        when: When::Always,
+        limit: &limits::NORMAL_LOAD,
+    },
+    PageInput {
+        key: "mu",
+        group: "load",
+        when: When::Always,
+        limit: &limits::FRICTION,
+    },
+    PageInput {
+        key: "speed",
+        group: "load",
+        when: When::Always,
+        limit: &limits::SPEED,
+    },
+    PageInput {
+        key: "E",
+        group: "material",
+        when: When::Modulus("youngs"),
+        limit: &limits::YOUNGS_MODULUS,
+    },
+    PageInput {
+        key: "G",
+        group: "material",
+        when: When::Modulus("shear"),
+        limit: &limits::SHEAR_MODULUS,
+    },
+    PageInput {
+        key: "nu",
+        group: "material",
+        when: When::Always,
+        limit: &limits::POISSON_RATIO,
+    },
+    PageInput {
+        key: "xi",
+        group: "creepage",
+        when: When::Always,
+        limit: &limits::LONGITUDINAL_CREEPAGE,
+    },
+    PageInput {
+        key: "eta",
+        group: "creepage",
+        when: When::Always,
+        limit: &limits::LATERAL_CREEPAGE,
+    },
+    PageInput {
+        key: "phi",
+        group: "creepage",
+        when: When::Always,
+        limit: &limits::SPIN_CREEPAGE,
+    },
+    PageInput {
+        key: "grid",
+        group: "options",
+        when: When::Always,
+        limit: &limits::FASTSIM_NX,
+    },
+    PageInput {
+        key: "exactn",
+        group: "options",
+        when: When::Exact,
+        limit: &limits::EXACT_N,
+    },
+];
+
+/// The choices of the page (selects), by the case field they set.
+pub const PAGE_CHOICES: &[(&str, &str)] = &[
+    ("method", "kalker.method"),
+    ("bound", "fastsim.bound"),
+    ("flex", "fastsim.flexibility"),
+    ("scheme", "exact.scheme"),
+];
+
+/// What the page needs to build one input.
+#[derive(Debug, Clone, Serialize)]
+pub struct InputMeta {
+    /// URL key.
+    pub key: &'static str,
+    /// Case field path.
+    pub field: &'static str,
+    /// Fieldset.
+    pub group: &'static str,
+    /// When shown.
+    pub when: When,
+    /// Label.
+    pub label: &'static str,
+    /// Display unit.
+    pub unit: &'static str,
+    /// Slider start (display units, or log10 of it for a log slider).
+    pub slider_min: f64,
+    /// Slider end.
+    pub slider_max: f64,
+    /// Slider step.
+    pub slider_step: f64,
+    /// Logarithmic slider.
+    pub log: bool,
+    /// The allowed range in words (SI, as the CLI says it).
+    pub allowed: String,
+    /// May be left empty (a flat surface).
+    pub nullable: bool,
+    /// A whole number.
+    pub integer: bool,
+}
+
+/// The inputs with their ranges, labels and sliders.
+pub fn inputs() -> Vec<InputMeta> {
+    PAGE_INPUTS
+        .iter()
+        .filter_map(|p| {
+            let l = p.limit;
+            let d = l.display?;
+            let (lo, hi) = if d.log {
+                (d.slider_min.log10(), d.slider_max.log10())
+            } else {
+                (d.slider_min, d.slider_max)
+            };
+            Some(InputMeta {
+                key: p.key,
+                field: l.field,
+                group: p.group,
+                when: p.when,
+                label: l.label,
+                unit: d.unit,
+                slider_min: lo,
+                slider_max: hi,
+                slider_step: d.step,
+                log: d.log,
+                allowed: l.allowed(),
+                nullable: l.nullable,
+                integer: l.integer,
+            })
+        })
+        .collect()
+}
+
+fn page_input(field: &str) -> Option<&'static PageInput> {
+    PAGE_INPUTS.iter().find(|p| p.limit.field == field)
+}
+
+/// The power of ten of a display factor (every factor of the table is one:
+/// 1, 1e3, 1e-3, 1e9).
+fn decade(factor: f64) -> i32 {
+    factor.log10().round() as i32
+}
+
+/// Splits a decimal number's text into mantissa text and exponent, or None
+/// when it is not a plain decimal number (hex, `inf`, `NaN`, words).
+fn split_decimal(text: &str) -> Option<(&str, i32)> {
+    let (mantissa, exponent) = match text.find(['e', 'E']) {
+        Some(i) => (&text[..i], text[i + 1..].parse::<i32>().ok()?),
+        None => (text, 0),
+    };
+    let digits = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
+    let mut seen_digit = false;
+    let mut seen_point = false;
+    for ch in digits.chars() {
+        match ch {
+            '0'..='9' => seen_digit = true,
+            '.' if !seen_point => seen_point = true,
+            _ => return None,
+        }
+    }
+    seen_digit.then_some((mantissa, exponent))
+}
+
+/// A decimal text times 10^shift, parsed exactly once (so "1.5" mm is the
+/// double nearest 0.0015 m, not 1.5 times the double nearest 0.001).
+fn parse_shifted(text: &str, shift: i32) -> Option<f64> {
+    let (m, e) = split_decimal(text)?;
+    let v: f64 = format!("{m}e{}", e.checked_add(shift)?).parse().ok()?;
+    v.is_finite().then_some(v)
+}
+
+/// The shortest text of an SI value in display units (the exact decimal
+/// shift of its shortest round-trip text).
+fn shifted_text(v: f64, shift: i32) -> String {
+    let s = format!("{v:e}");
+    let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+    let e: i32 = e.parse().unwrap_or(0);
+    let shown: f64 = format!("{m}e{}", e - shift).parse().unwrap_or(v);
+    format!("{shown}")
+}
+
+fn get_path<'a>(case: &'a Value, path: &str) -> Option<&'a Value> {
+    path.split('.').try_fold(case, |v, k| v.get(k))
+}
+
+fn set_path(case: &mut Value, path: &str, value: Value) {
+    let mut v = case;
+    let keys: Vec<&str> = path.split('.').collect();
+    for k in &keys[..keys.len() - 1] {
+        if !v.get(*k).is_some_and(Value::is_object) {
+            v[*k] = json!({});
+        }
+        v = &mut v[*k];
+    }
+    v[keys[keys.len() - 1]] = value;
+}
+
+/// The text an input shows for its field of `case` (display units; empty
+/// for a null radius), or None when the case does not have that field (an
+/// input of another contact mode).
+pub fn display_text(case: &Value, field: &str) -> Option<String> {
+    let p = page_input(field)?;
+    let d = p.limit.display?;
+    match get_path(case, field)? {
+        Value::Null => Some(String::new()),
+        v => v.as_f64().map(|x| shifted_text(x, decade(d.factor))),
+    }
+}
+
+/// Reads the text of an input (number box, slider or URL key) in display
+/// units into `case` (SI). Empty is null where the field allows it.
+///
+/// # Errors
+/// [`InputError::Invalid`] naming the field for text that is not a plain
+/// decimal number (`0x10`, `NaN`, `Infinity`, words) or empty where a
+/// number is needed; [`InputError::OutOfRange`] for a number outside the
+/// field's range (the message gives the range). The case is unchanged on
+/// error.
+pub fn set_input(case: &mut Value, field: &str, text: &str) -> Result<(), InputError> {
+    let p = page_input(field).ok_or_else(|| InputError::Invalid {
+        field: field.to_string().into(),
+        message: "not an input of the page".into(),
+    })?;
+    let l = p.limit;
+    let d = l.display.ok_or_else(|| InputError::Invalid {
+        field: field.to_string().into(),
+        message: "not an input of the page".into(),
+    })?;
+    let text = text.trim();
+    let unit = if d.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" in {}", d.unit)
+    };
+    if text.is_empty() {
+        if l.nullable {
+            set_path(case, field, Value::Null);
+            return Ok(());
+        }
+        return Err(InputError::Invalid {
+            field: l.field.into(),
+            message: format!("enter a number{unit} (allowed {})", l.allowed()).into(),
+        });
+    }
+    let v = parse_shifted(text, decade(d.factor)).ok_or_else(|| InputError::Invalid {
+        field: l.field.into(),
+        message: format!(
+            "\"{}\" is not a number: enter a decimal number{unit} (allowed {})",
+            text.chars().take(24).collect::<String>(),
+            l.allowed()
+        )
+        .into(),
+    })?;
+    let v = l.check(v)?;
+    set_path(case, field, if l.integer { json!(v as u64) } else { json!(v) });
+    if field == limits::FASTSIM_NX.field {
+        // One box sets the square grid.
+        set_path(case, limits::FASTSIM_NY.field, json!(v as u64));
+    }
+    Ok(())
+}
+
+/// The text of a slider position (display units, log slider in log10) for
+/// `field`, rounded to the slider's resolution.
+pub fn slider_text(field: &str, position: f64) -> Option<String> {
+    let d = page_input(field)?.limit.display?;
+    if !position.is_finite() {
+        return None;
+    }
+    let v = if d.log { 10f64.powf(position) } else { position };
+    // Four significant digits for a log slider, the step's decimals else.
+    let text = if d.log {
+        format!("{:.3e}", v)
+    } else {
+        let decimals = (-d.step.log10()).ceil().max(0.0) as usize;
+        format!("{v:.decimals$}")
+    };
+    let back: f64 = text.parse().ok()?;
+    Some(format!("{}", back + 0.0))
+}
+
+/// The slider position of an input's text (None for text that is not a
+/// number).
+pub fn slider_position(field: &str, text: &str) -> Option<f64> {
+    let d = page_input(field)?.limit.display?;
+    let v = parse_shifted(text.trim(), 0)?;
+    if d.log {
+        (v > 0.0).then(|| v.log10())
+    } else {
+        Some(v)
+    }
+}
+
+/// Sets a choice (`kalker.method`, `fastsim.bound`, `fastsim.flexibility`,
+/// `exact.scheme`).
+///
+/// # Errors
+/// [`InputError::Invalid`] naming the field, with the allowed values.
+pub fn set_choice(case: &mut Value, field: &str, value: &str) -> Result<(), InputError> {
+    let allowed: &[&str] = match field {
+        "kalker.method" => &["table", "handbook_fit", "closed_form"],
+        "fastsim.bound" => &["elliptic", "parabolic"],
+        "fastsim.flexibility" => &["three", "one", "blended"],
+        "exact.scheme" => &["second_order", "first_order"],
+        _ => {
+            return Err(InputError::Invalid {
+                field: field.to_string().into(),
+                message: "not a choice of the page".into(),
+            })
+        }
+    };
+    if !allowed.contains(&value) {
+        return Err(InputError::Invalid {
+            field: field.to_string().into(),
+            message: format!(
+                "\"{}\" is not one of {}",
+                value.chars().take(24).collect::<String>(),
+                allowed.join(", ")
+            )
+            .into(),
+        });
+    }
+    set_path(case, field, json!(value));
+    Ok(())
+}
+
+/// The choice's value in `case` (for the page's selects).
+pub fn choice(case: &Value, field: &str) -> Option<String> {
+    get_path(case, field)?.as_str().map(str::to_string)
+}
+
+/// How the case gives its contact: `shape`, `radii`, `curvatures` or
+/// `semi_axes`.
+pub fn contact_mode(case: &Value) -> Option<String> {
+    case.get("contact")?.as_object()?.keys().next().cloned()
+}
+
+/// Gives the contact another way, keeping the ellipse where the new way
+/// can say it (semi-axes, curvatures and shape from the current Hertz
+/// solution); radii, which the ellipse does not determine, start from the
+/// first preset's.
+///
+/// # Errors
+/// [`InputError::Invalid`] naming `contact` for an unknown mode.
+pub fn set_contact_mode(case: &mut Value, mode: &str) -> Result<(), InputError> {
+    if contact_mode(case).as_deref() == Some(mode) {
+        return Ok(());
+    }
+    let report = serde_json::to_string(case)
+        .ok()
+        .and_then(|t| parse_case(&t).ok())
+        .and_then(|c| c.evaluate().ok());
+    let first = preset_case(0).unwrap_or(Value::Null);
+    let default_of = |m: &str| -> Value {
+        match m {
+            "radii" => json!({"wheel_rolling": 0.46, "wheel_transverse": null,
+                              "rail_transverse": 0.3, "rail_longitudinal": null}),
+            _ => first["contact"][m].clone(),
+        }
+    };
+    let contact = match (mode, &report) {
+        ("semi_axes", Some(r)) => json!({"a": r.contact.a, "b": r.contact.b}),
+        ("curvatures", Some(r)) => match (r.contact.curvature_a, r.contact.curvature_b) {
+            (Some(a), Some(b)) => json!({"a": a, "b": b}),
+            _ => json!({"a": 1.0 / 0.92, "b": 1.0 / 0.6}),
+        },
+        ("shape", Some(r)) => match (r.contact.curvature_a, r.contact.curvature_b) {
+            (Some(a), Some(b)) => json!({"b_over_a": r.contact.b_over_a, "curvature_sum": a + b}),
+            _ => default_of("shape"),
+        },
+        ("semi_axes" | "curvatures" | "shape" | "radii", _) => match mode {
+            "curvatures" => json!({"a": 1.0 / 0.92, "b": 1.0 / 0.6}),
+            m => default_of(m),
+        },
+        _ => {
+            return Err(InputError::Invalid {
+                field: "contact".into(),
+                message: format!(
+                    "\"{}\" is not one of shape, radii, curvatures, semi_axes",
+                    mode.chars().take(24).collect::<String>()
+                )
+                .into(),
+            })
+        }
+    };
+    case["contact"] = json!({ mode: contact });
+    Ok(())
+}
+
+/// `youngs` or `shear`: how the case gives the modulus (Young's when it
+/// gives neither, the default steel).
+pub fn modulus_kind(case: &Value) -> &'static str {
+    if case["material"].get("shear_modulus").is_some_and(|v| !v.is_null()) {
+        "shear"
+    } else {
+        "youngs"
+    }
+}
+
+/// Gives the modulus as Young's (`youngs`) or the shear modulus
+/// (`shear`), converting the value (E = 2 G (1 + nu)).
+///
+/// # Errors
+/// [`InputError::Invalid`] naming `material` for an unknown kind.
+pub fn set_modulus_kind(case: &mut Value, kind: &str) -> Result<(), InputError> {
+    if modulus_kind(case) == kind {
+        if case["material"].get("youngs_modulus").is_none() && kind == "youngs" {
+            set_path(case, "material.youngs_modulus", json!(2.1e11));
+        }
+        return Ok(());
+    }
+    let nu = case["material"]["poisson_ratio"].as_f64().unwrap_or(0.28);
+    let material = case["material"].as_object_mut();
+    let Some(m) = material else {
+        return Err(InputError::Invalid {
+            field: "material".into(),
+            message: "the case has no material".into(),
+        });
+    };
+    match kind {
+        "youngs" => {
+            let g = m.remove("shear_modulus").and_then(|v| v.as_f64());
+            let e = g.map_or(2.1e11, |g| 2.0 * g * (1.0 + nu));
+            m.insert("youngs_modulus".into(), json!(e));
+        }
+        "shear" => {
+            let e = m.remove("youngs_modulus").and_then(|v| v.as_f64());
+            let g = e.unwrap_or(2.1e11) / (2.0 * (1.0 + nu));
+            m.insert("shear_modulus".into(), json!(g));
+        }
+        _ => {
+            return Err(InputError::Invalid {
+                field: "material".into(),
+                message: "the modulus is given as youngs or shear".into(),
+            })
+        }
+    }
+    Ok(())
+}
+
+/// Switches the exact theory on (an `exact` section with the defaults,
+/// unless the case has one) or off (the section goes).
+pub fn set_exact(case: &mut Value, on: bool) {
+    if let Some(o) = case.as_object_mut() {
+        if on {
+            if !o.get("exact").is_some_and(Value::is_object) {
+                o.insert(
+                    "exact".into(),
+                    serde_json::to_value(ExactOptions::default()).unwrap_or(json!({})),
+                );
+            }
+        } else {
+            o.remove("exact");
+        }
+    }
+}
+
+/// The case as JSON text, normalised by the core (validated, every default
+/// filled in), as `railcontact eval` reads it.
+///
+/// # Errors
+/// The case's first bad input.
+pub fn normalise(case: &Value) -> Result<Value, InputError> {
+    let text = serde_json::to_string(case).map_err(|e| InputError::Invalid {
+        field: "case".into(),
+        message: e.to_string().into(),
+    })?;
+    let parsed = parse_case(&text)?;
+    parsed.resolve()?;
+    serde_json::to_value(&parsed).map_err(|e| InputError::Invalid {
+        field: "case".into(),
+        message: e.to_string().into(),
+    })
+}
+
+/// What a case holds that the page has no input for (kept, and used): one
+/// line each.
+pub fn kept_sections(case: &Value) -> Vec<String> {
+    let mut notes = Vec::new();
+    let default_laws = serde_json::to_value(LawParams::default()).unwrap_or(Value::Null);
+    if case.get("laws").is_some_and(|l| *l != default_laws) {
+        let p = &case["laws"]["polach2005"];
+        notes.push(format!(
+            "Polach 2005 parameters kA = {}, kS = {}, A = {}, B = {} s/m (laws.polach2005)",
+            p["k_a"], p["k_s"], p["a_ratio"], p["b"]
+        ));
+    }
+    let stress = &case["stress"];
+    if stress.get("model").is_some_and(|m| m != "plane_strain")
+        || stress
+            .get("points")
+            .is_some_and(|n| n.as_u64() != Some(limits::STRESS_POINTS.default_count() as u64))
+    {
+        notes.push(format!(
+            "surface-stress model {} on {} points (stress)",
+            stress["model"].as_str().unwrap_or("plane_strain"),
+            stress["points"]
+        ));
+    }
+    let f = &case["fastsim"];
+    if f.get("ny").is_some() && f.get("ny") != f.get("nx") {
+        notes.push(format!(
+            "FASTSIM grid {} × {} (fastsim.nx, fastsim.ny; the page's box sets both)",
+            f["nx"], f["ny"]
+        ));
+    }
+    if let Some(e) = case.get("exact").filter(|e| e.is_object()) {
+        let d = ExactOptions::default();
+        let tol = e["tolerance"].as_f64().unwrap_or(d.tolerance);
+        let it = e["max_iterations"].as_u64().unwrap_or(d.max_iterations as u64);
+        if tol != d.tolerance || it != d.max_iterations as u64 {
+            notes.push(format!(
+                "exact-theory tolerance {tol:e} and at most {it} sweeps (exact)"
+            ));
+        }
+    }
+    if let Some(k) = case.get("kinematics").and_then(Value::as_object) {
+        let kind = k.keys().next().map_or("?", |s| s.as_str());
+        notes.push(format!(
+            "wheelset kinematics ({kind}): the creepages of both wheels are in the exported report (kinematics)"
+        ));
+    }
+    if case.get("constant_coefficient").is_some_and(|c| !c.is_null()) {
+        notes.push(
+            "constant creep coefficients: their forces are in the exported report (constant_coefficient)"
+                .into(),
+        );
+    }
+    notes
+}
+
+/// A named starting case of the page.
+#[derive(Debug, Clone, Serialize)]
+pub struct Preset {
+    /// Name in the menu.
+    pub name: &'static str,
+    /// What it stands for, shown beside the menu.
+    pub note: &'static str,
+    /// The swept creepage of its curves.
+    pub sweep: &'static str,
+}
+
+/// The presets, with their cases in [`preset_case`].
+pub const PRESETS: &[(Preset, &str)] = &[
+    (
+        Preset {
+            name: "Dry tread contact",
+            note: "460 mm wheel on a 300 mm rail head (A + B = 2.754 1/m, b/a = 0.752 from Hertz), 100 kN, dry rail μ = 0.4, braking ξ = 1 ‰.",
+            sweep: "longitudinal",
+        },
+        r#"{"material": {"youngs_modulus": 2.1e11, "poisson_ratio": 0.28}, "normal_load": 1e5,
+            "friction": 0.4, "speed": 20,
+            "contact": {"shape": {"b_over_a": 0.752, "curvature_sum": 2.754}},
+            "creepage": {"longitudinal": 0.001, "lateral": 0, "spin": 0},
+            "fastsim": {"nx": 40, "ny": 40}}"#,
+    ),
+    (
+        Preset {
+            name: "Wet rail",
+            note: "The tread contact with a wet rail: μ = 0.2 (wet steel on steel typically 0.15 to 0.25), ξ = 2 ‰.",
+            sweep: "longitudinal",
+        },
+        r#"{"material": {"youngs_modulus": 2.1e11, "poisson_ratio": 0.28}, "normal_load": 1e5,
+            "friction": 0.2, "speed": 20,
+            "contact": {"shape": {"b_over_a": 0.752, "curvature_sum": 2.754}},
+            "creepage": {"longitudinal": 0.002, "lateral": 0, "spin": 0},
+            "fastsim": {"nx": 40, "ny": 40}}"#,
+    ),
+    (
+        Preset {
+            name: "Flange contact",
+            note: "Flange root on the gauge corner: wheel profile 15 mm, rail 13 mm (ellipse long in the rolling direction), 60 kN, contact angle about 60° so φ = sin 60° / 0.47 m = 1.84 rad/m, η = 5 ‰.",
+            sweep: "spin",
+        },
+        r#"{"material": {"youngs_modulus": 2.1e11, "poisson_ratio": 0.28}, "normal_load": 6e4,
+            "friction": 0.3, "speed": 20,
+            "contact": {"radii": {"wheel_rolling": 0.47, "wheel_transverse": 0.015,
+                                  "rail_transverse": 0.013, "rail_longitudinal": null}},
+            "creepage": {"longitudinal": 0, "lateral": 0.005, "spin": 1.84},
+            "fastsim": {"nx": 40, "ny": 40}}"#,
+    ),
+    (
+        Preset {
+            name: "Leading wheelset in a curve",
+            note: "Outer wheel of a leading wheelset: angle of attack 5 mrad (η = −5 ‰), rolling-radius shortfall ξ = −1 ‰, contact angle 8° so φ = sin 8° / 0.46 m = 0.30 rad/m, 110 kN.",
+            sweep: "combined",
+        },
+        r#"{"material": {"youngs_modulus": 2.1e11, "poisson_ratio": 0.28}, "normal_load": 1.1e5,
+            "friction": 0.4, "speed": 20,
+            "contact": {"shape": {"b_over_a": 0.752, "curvature_sum": 2.754}},
+            "creepage": {"longitudinal": -0.001, "lateral": -0.005, "spin": 0.3},
+            "fastsim": {"nx": 40, "ny": 40}}"#,
+    ),
+];
+
+/// Preset `i`'s case, normalised (None past the last preset).
+pub fn preset_case(i: usize) -> Option<Value> {
+    let (_, text) = PRESETS.get(i)?;
+    normalise(&serde_json::from_str(text).ok()?).ok()
+}
+
+/// The swept creepages of the curves panel, in display units.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepAxis {
+    /// `longitudinal`, `lateral`, `spin` or `combined`.
+    pub direction: &'static str,
+    /// Display unit of the range box.
+    pub unit: &'static str,
+    /// Axis label with its unit.
+    pub label: &'static str,
+    /// The default upper end, display units.
+    pub default_max: f64,
+    /// The largest upper end, display units.
+    pub max: f64,
+}
+
+/// The curves panel's axes.
+pub const SWEEP_AXES: &[(SweepAxis, f64)] = &[
+    (
+        SweepAxis {
+            direction: "longitudinal",
+            unit: "‰",
+            label: "longitudinal creepage ξ [‰]",
+            default_max: 10.0,
+            max: 1000.0,
+        },
+        1e-3,
+    ),
+    (
+        SweepAxis {
+            direction: "lateral",
+            unit: "‰",
+            label: "lateral creepage η [‰]",
+            default_max: 10.0,
+            max: 1000.0,
+        },
+        1e-3,
+    ),
+    (
+        SweepAxis {
+            direction: "spin",
+            unit: "rad/m",
+            label: "spin creepage φ [rad/m]",
+            default_max: 5.0,
+            max: 1000.0,
+        },
+        1.0,
+    ),
+    (
+        SweepAxis {
+            direction: "combined",
+            unit: "× case",
+            label: "factor on the current creepages [-]",
+            default_max: 10.0,
+            max: 1000.0,
+        },
+        1.0,
+    ),
+];
+
+/// The sweep axis of `direction`, with its factor (SI per display unit).
+pub fn sweep_axis(direction: &str) -> Option<(&'static SweepAxis, f64)> {
+    SWEEP_AXES
+        .iter()
+        .find(|(a, _)| a.direction == direction)
+        .map(|(a, f)| (a, *f))
+}
+
+/// Points of the page's curves.
+pub const CURVE_POINTS: usize = 100;
+/// Points of the exact theory's curve (each is a full solve).
+pub const EXACT_CURVE_POINTS: usize = 21;
+
+/// The sweep of the curves panel: `direction` from 0 to the text `max` in
+/// display units, as the core's sweep spec (SI).
+///
+/// # Errors
+/// [`InputError`] naming `sweep.to` for text that is not a number in
+/// 0 < max <= the axis's largest value, or `sweep.direction`.
+pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<Value, InputError> {
+    let (axis, factor) = sweep_axis(direction).ok_or_else(|| InputError::Invalid {
+        field: "sweep.direction".into(),
+        message: "not one of longitudinal, lateral, spin, combined".into(),
+    })?;
+    let allowed = format!("0 < value <= {} {}", axis.max, axis.unit);
+    let v = parse_shifted(max.trim(), 0).ok_or_else(|| InputError::Invalid {
+        field: "sweep.to".into(),
+        message: format!("enter a number in {} ({allowed})", axis.unit).into(),
+    })?;
+    if !(v > 0.0 && v <= axis.max) {
+        return Err(InputError::OutOfRange {
+            field: "sweep.to".into(),
+            value: v,
+            allowed: allowed.into(),
+        });
+    }
+    let to = parse_shifted(max.trim(), decade(factor)).unwrap_or(v * factor);
+    Ok(json!({"direction": direction, "from": 0.0, "to": to, "points": points}))
+}
+
+// ---- formatted outputs ----
+
+/// A number with `digits` significant figures, as the page shows it;
+/// round-off below 1e-12 shows as 0, a non-finite value as a dash.
+pub fn fmt(v: f64, digits: usize) -> String {
+    if !v.is_finite() {
+        return "–".into();
+    }
+    if v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let rounded: f64 = format!("{:.*e}", digits.saturating_sub(1), v)
+        .parse()
+        .unwrap_or(v);
+    let a = rounded.abs();
+    if (1e-6..1e21).contains(&a) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
+fn pct(v: f64, reference: f64) -> String {
+    if !v.is_finite() || reference == 0.0 || !reference.is_finite() {
+        return String::new();
+    }
+    let d = 100.0 * (v - reference) / reference;
+    format!("{}{:.1} %", if d >= 0.0 { "+" } else { "" }, d)
+}
+
+/// One row of a table: a heading cell and value cells.
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    /// Model or method key.
+    pub key: String,
+    /// Row heading.
+    pub label: String,
+    /// Value cells.
+    pub cells: Vec<String>,
+    /// A note under each value cell (percent difference), or empty.
+    pub notes: Vec<String>,
+    /// The row in use (highlighted).
+    pub in_use: bool,
+}
+
+/// Every number the page shows for a report, formatted.
+#[derive(Debug, Clone, Serialize)]
+pub struct View {
+    /// (element id, text) pairs of the single-value outputs.
+    pub cells: Vec<(&'static str, String)>,
+    /// Kalker's coefficients by method.
+    pub kalker: Vec<Row>,
+    /// Forces by model.
+    pub forces: Vec<Row>,
+    /// Equations with the current values, and their sources.
+    pub equations: Vec<(String, String)>,
+}
+
+/// The formatted view of `report`, with the exact theory's result when
+/// the page has it.
+pub fn view(report: &Report, exact: Option<&ExactReport>) -> View {
+    let con = &report.contact;
+    let mut cells = vec![
+        ("out-a", fmt(con.a * 1e3, 4)),
+        ("out-b", fmt(con.b * 1e3, 4)),
+        ("out-ratio", fmt(con.b_over_a, 4)),
+        ("out-c", fmt(con.c * 1e3, 4)),
+        ("out-area", fmt(con.area * 1e6, 4)),
+        ("out-p0", fmt(con.max_pressure / 1e6, 4)),
+        ("out-pm", fmt(con.mean_pressure / 1e6, 4)),
+        (
+            "out-approach",
+            con.approach.map_or("–".into(), |d| fmt(d * 1e6, 4)),
+        ),
+        ("out-stress", fmt(report.stress.max_normal_stress / 1e6, 4)),
+        (
+            "stress-note",
+            format!(
+                "Largest normal stress in the rail under full sliding ({}): {} the 1600 MPa criterion.",
+                match report.stress.model {
+                    crate::case::StressModel::PlaneStrain => "seed 001 eqs. 1-5, plane strain",
+                    crate::case::StressModel::HalfSpace => "elastic half-space under the ellipse",
+                },
+                if report.stress.exceeds_criterion {
+                    "exceeds"
+                } else {
+                    "below"
+                }
+            ),
+        ),
+    ];
+    let names = [
+        ("table", "Kalker's table"),
+        ("handbook_fit", "Handbook fit"),
+        ("closed_form", "Closed forms"),
+    ];
+    let k = &report.kalker;
+    let method_key = serde_json::to_value(k.method)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default();
+    let reference = k.methods.get("table");
+    let kalker = names
+        .iter()
+        .map(|(key, label)| {
+            let c = k.methods.get(*key);
+            let values = |c: &crate::kalker::KalkerCoefficients| [c.c11, c.c22, c.c23, c.c33];
+            let cells = c.map_or(vec!["n/a".into(); 4], |c| {
+                values(c).iter().map(|&v| fmt(v, 3)).collect()
+            });
+            let notes = match (c, reference) {
+                (Some(c), Some(r)) if *key != "table" => values(c)
+                    .iter()
+                    .zip(values(r))
+                    .map(|(&v, r)| pct(v, r))
+                    .collect(),
+                _ => vec![String::new(); 4],
+            };
+            Row {
+                key: key.to_string(),
+                label: label.to_string(),
+                cells,
+                notes,
+                in_use: *key == method_key,
+            }
+        })
+        .collect();
+    let in_use_label = names
+        .iter()
+        .find(|(key, _)| *key == method_key)
+        .map_or("", |(_, l)| *l);
+    cells.push((
+        "kalker-in-use",
+        format!(
+            "{in_use_label} (c11 {}, c22 {}, c23 {}, c33 {})",
+            fmt(k.c11, 3),
+            fmt(k.c22, 3),
+            fmt(k.c23, 3),
+            fmt(k.c33, 3)
+        ),
+    ));
+    let mu_n = report.coulomb_limit;
+    let row = |key: &str, label: &str, fx: f64, fy: f64, mz: Option<f64>, f: f64| Row {
+        key: key.into(),
+        label: label.into(),
+        cells: vec![
+            fmt(fx / 1e3, 4),
+            fmt(fy / 1e3, 4),
+            mz.map_or("–".into(), |m| fmt(m, 4)),
+            fmt(f, 3),
+        ],
+        notes: Vec::new(),
+        in_use: false,
+    };
+    let mut forces = Vec::new();
+    for m in &MODELS {
+        match m.kind {
+            ModelKind::Linear => forces.push(row(
+                m.key,
+                m.label,
+                report.linear.fx,
+                report.linear.fy,
+                Some(report.linear.mz),
+                report.linear.fx.hypot(report.linear.fy) / mu_n,
+            )),
+            ModelKind::Law(_) => {
+                if let Some(l) = report.laws.get(m.key) {
+                    forces.push(row(m.key, m.label, l.fx, l.fy, None, l.f_over_mu_n));
+                }
+            }
+            ModelKind::Fastsim => {
+                let f = &report.fastsim;
+                forces.push(row(m.key, m.label, f.fx, f.fy, Some(f.mz), f.f_over_mu_n));
+            }
+            ModelKind::Exact => {
+                if let Some(e) = exact.or(report.exact.as_ref()) {
+                    forces.push(row(m.key, m.label, e.fx, e.fy, Some(e.mz), e.f_over_mu_n));
+                }
+            }
+        }
+    }
+    let f = &report.fastsim;
+    cells.push(("out-mun", fmt(mu_n / 1e3, 4)));
+    cells.push(("out-cphi", fmt(report.dimensionless_spin, 3)));
+    cells.push(("out-slip", format!("{} %", fmt(100.0 * f.slip_fraction, 3))));
+    let o: &FastsimOptions = &f.options;
+    let flex = serde_json::to_value(o.flexibility)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default();
+    let bound = serde_json::to_value(o.bound)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default();
+    cells.push((
+        "out-grid",
+        format!(
+            "{} × {} elements, {bound} bound, {flex} flexibilit{}",
+            o.nx,
+            o.ny,
+            if flex == "three" { "ies" } else { "y" }
+        ),
+    ));
+    let g = report.material.shear_modulus;
+    let c = con.c;
+    let l = &f.flexibilities;
+    let eq = |e: String, s: &str| (e, s.to_string());
+    let equations = vec![
+        eq(
+            format!("p0 = 3N / (2π a b) = {} MPa", fmt(con.max_pressure / 1e6, 4)),
+            "Hertz; Johnson 1985 sec. 4.2",
+        ),
+        eq(
+            format!(
+                "Fx = −G c² c11 ξ = −{} GPa · ({} mm)² · {} · ξ = {} kN",
+                fmt(g / 1e9, 4),
+                fmt(c * 1e3, 4),
+                fmt(k.c11, 3),
+                fmt(report.linear.fx / 1e3, 4)
+            ),
+            "Kalker linear theory; Handbook eq. 4.12",
+        ),
+        eq(
+            format!(
+                "Fy = −G c² c22 η − G c³ c23 φ = {} kN",
+                fmt(report.linear.fy / 1e3, 4)
+            ),
+            "Kalker 1990",
+        ),
+        eq(
+            format!("Mz = G c³ c23 η − G c⁴ c33 φ = {} N·m", fmt(report.linear.mz, 4)),
+            "Kalker 1990",
+        ),
+        // m/Pa to µm/GPa: 1e6 * 1e9.
+        eq(
+            format!(
+                "L1 = 8a / (3 G c11) = {} µm/GPa, L2 = 8a / (3 G c22) = {} µm/GPa, L3 = π a √(a/b) / (4 G c23) = {} µm/GPa",
+                fmt(l.longitudinal * 1e15, 3),
+                fmt(l.lateral * 1e15, 3),
+                fmt(l.spin * 1e15, 3)
+            ),
+            "FASTSIM flexibilities; Kalker 1982; in use for this variant",
+        ),
+        eq(
+            format!(
+                "u = G c² c11 ξ / (μN) (reduced longitudinal creepage) = {}",
+                fmt(report.linear.fx.abs() / mu_n, 3)
+            ),
+            "Handbook eq. 4.23",
+        ),
+        eq(
+            "Vermeulen-Johnson: F/μN = u − u²/3 + u³/27 for u < 3, else 1".into(),
+            "Vermeulen & Johnson 1964",
+        ),
+        eq(
+            "Shen-Hedrick-Elkins: the same cubic on the resultant of the linear forces including spin".into(),
+            "Shen, Hedrick & Elkins 1983",
+        ),
+        eq(
+            "Exponential: F/μN = 1 − exp(−u); tanh: tanh(u); arctan: (2/π) arctan(πu/2)".into(),
+            "Handbook eq. 4.26 and sec. G.3",
+        ),
+        eq(
+            "Polach: F = (2μN/π) (kA ε / (1 + (kA ε)²) + arctan(kS ε)), ε = (1/4) G π a b c_jj s / (μN)".into(),
+            "Polach 1999; 2005 with kA, kS",
+        ),
+        eq(
+            "Polach 2005 friction: μ = μ0 [(1 − A) e^(−B w) + A], w = V s".into(),
+            "Polach 2005",
+        ),
+    ];
+    View {
+        cells,
+        kalker,
+        forces,
+        equations,
+    }
+}
+
+/// The read-out of a map element under the pointer.
+pub fn element_text(e: &Element) -> String {
+    format!(
+        "element at x = {} mm, y = {} mm: pressure {} MPa, traction ({}, {}) MPa = {} % of μp, {}",
+        fmt(e.x * 1e3, 3),
+        fmt(e.y * 1e3, 3),
+        fmt(e.pressure / 1e6, 4),
+        fmt(e.px / 1e6, 3),
+        fmt(e.py / 1e6, 3),
+        fmt(100.0 * e.traction_ratio, 3),
+        if e.slipping {
+            format!(
+                "slip, relative slip ({}, {}) ‰",
+                fmt(e.sx * 1e3, 3),
+                fmt(e.sy * 1e3, 3)
+            )
+        } else {
+            "adhesion".into()
+        }
+    )
+}
+
+/// The read-out of a point of the map outside the contact.
+pub fn outside_text(x: f64, y: f64) -> String {
+    format!(
+        "x = {} mm, y = {} mm: outside the contact",
+        fmt(x * 1e3, 3),
+        fmt(y * 1e3, 3)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn display_text_and_set_input_round_trip_exactly() {
+        let mut case = preset_case(2).unwrap();
+        for p in PAGE_INPUTS {
+            let Some(text) = display_text(&case, p.limit.field) else {
+                continue;
+            };
+            let before = get_path(&case, p.limit.field).cloned();
+            set_input(&mut case, p.limit.field, &text).unwrap();
+            assert_eq!(get_path(&case, p.limit.field).cloned(), before, "{}", p.key);
+        }
+        // Awkward decimals survive the unit shift to the last bit.
+        for (field, text, si) in [
+            ("creepage.longitudinal", "1.5", 1.5e-3),
+            ("creepage.lateral", "0.1", 1e-4),
+            ("contact.radii.wheel_rolling", "460.3", 0.4603),
+            ("normal_load", "0.3", 300.0),
+        ] {
+            set_input(&mut case, field, text).unwrap();
+            assert_eq!(get_path(&case, field).unwrap().as_f64(), Some(si), "{field}");
+            assert_eq!(display_text(&case, field).unwrap(), text);
+        }
+    }
+
+    #[test]
+    fn bad_texts_are_errors_naming_the_field_and_leave_the_case() {
+        let mut case = preset_case(0).unwrap();
+        let before = case.clone();
+        for text in ["NaN", "Infinity", "inf", "0x10", "1e308", "", "12 kN", "<b>", "1e"] {
+            let e = set_input(&mut case, "normal_load", text).unwrap_err();
+            assert_eq!(e.field(), "normal_load", "{text}");
+            assert!(e.to_string().contains("1e7 N"), "{text}: {e}");
+        }
+        assert_eq!(
+            set_input(&mut case, "fastsim.nx", "2.5")
+                .unwrap_err()
+                .field(),
+            "fastsim.nx"
+        );
+        assert_eq!(case, before);
+        set_input(&mut case, "fastsim.nx", "60").unwrap();
+        assert_eq!(case["fastsim"]["ny"], 60);
+    }
+
+    #[test]
+    fn sliders_map_to_texts_the_parser_takes() {
+        assert_eq!(slider_text("contact.shape.b_over_a", 0.0).unwrap(), "1");
+        let t = slider_text("contact.shape.b_over_a", -0.124).unwrap();
+        assert_eq!(t, "0.7516");
+        assert_eq!(slider_text("normal_load", 120.0).unwrap(), "120");
+        assert_eq!(slider_text("creepage.longitudinal", 1.05).unwrap(), "1.05");
+        let pos = slider_position("contact.shape.b_over_a", "10").unwrap();
+        assert!((pos - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn contact_modes_keep_the_ellipse() {
+        let mut case = preset_case(0).unwrap();
+        let a0 = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
+        for mode in ["semi_axes", "curvatures", "shape"] {
+            set_contact_mode(&mut case, mode).unwrap();
+            let a = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
+            assert!((a.a / a0.a - 1.0).abs() < 1e-9, "{mode}");
+        }
+        set_contact_mode(&mut case, "radii").unwrap();
+        assert_eq!(contact_mode(&case).unwrap(), "radii");
+        assert!(set_contact_mode(&mut case, "bogus").is_err());
+        set_modulus_kind(&mut case, "shear").unwrap();
+        assert_eq!(modulus_kind(&case), "shear");
+        let g = case["material"]["shear_modulus"].as_f64().unwrap();
+        assert!((g - 2.1e11 / 2.56).abs() < 1.0);
+    }
+
+    #[test]
+    fn presets_are_valid_and_the_notes_name_what_is_kept() {
+        for i in 0..PRESETS.len() {
+            let c = preset_case(i).unwrap();
+            assert!(kept_sections(&c).is_empty(), "preset {i}");
+        }
+        let mut c = preset_case(0).unwrap();
+        c["laws"]["polach2005"]["k_a"] = json!(0.3);
+        c["laws"]["polach2005"]["k_s"] = json!(0.1);
+        c["kinematics"] = json!({"curve": {}});
+        let notes = kept_sections(&c);
+        assert_eq!(notes.len(), 2, "{notes:?}");
+        assert!(notes[0].contains("kA = 0.3"));
+    }
+
+    #[test]
+    fn view_formats_every_model() {
+        let case = parse_case(&preset_case(3).unwrap().to_string()).unwrap();
+        let r = case.evaluate().unwrap();
+        let v = view(&r, None);
+        assert_eq!(v.forces.len(), MODELS.len() - 1);
+        assert!(v.cells.iter().all(|(_, t)| !t.contains("NaN")));
+        assert_eq!(fmt(0.000_123_45, 3), "0.000123");
+        assert_eq!(fmt(1.0e-13, 3), "0");
+        assert_eq!(fmt(f64::NAN, 3), "–");
+        assert_eq!(fmt(12_345.678, 4), "12350");
+        assert_eq!(pct(1.1, 1.0), "+10.0 %");
+    }
+
+    #[test]
+    fn sweep_spec_checks_its_range() {
+        let s = sweep_spec("longitudinal", "10", 100).unwrap();
+        assert_eq!(s["to"], 0.01);
+        assert_eq!(sweep_spec("spin", "0", 100).unwrap_err().field(), "sweep.to");
+        assert_eq!(sweep_spec("spin", "x", 100).unwrap_err().field(), "sweep.to");
+        assert!(sweep_spec("bogus", "1", 100).is_err());
+    }
+}
