@@ -2,18 +2,21 @@
 //!
 //! `railcontact eval [FILE|-]` reads one JSON case and prints one JSON
 //! report. Bad input prints one line on stderr naming the field, the value
-//! and the allowed range, nothing on stdout, and exits with status 2.
+//! and the allowed range, nothing on stdout, and exits with status 2; bad
+//! arguments (an unknown subcommand or option, a bad value, a missing one)
+//! follow the same rule, with the argument in place of the field.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
-    use clap::{Parser, Subcommand};
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    use clap::{CommandFactory, Parser, Subcommand};
     use plotters::prelude::{IntoDrawingArea, SVGBackend};
     use railcontact::case::{evaluate_json, parse_case};
     use railcontact::exact::ExactSolver;
     use railcontact::fastsim::FastsimSolver;
     use railcontact::plot::ellipse::Palette;
     use railcontact::plot::slipmap::draw_slip_map_titled;
-    use railcontact::sweep::{saturation_curves, SweepDirection, SweepSpec};
+    use railcontact::sweep::{saturation_curves, SweepDirection, SweepSpec, MAX_POINTS};
     use std::io::Read;
     use std::process::ExitCode;
 
@@ -59,7 +62,7 @@ mod cli {
             #[arg(long, allow_negative_numbers = true)]
             to: Option<f64>,
             /// Number of points, 2..=2000.
-            #[arg(long, default_value_t = 100)]
+            #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
             points: usize,
         },
         /// Write the FASTSIM map of the contact patch (grid from the case's `fastsim`):
@@ -182,8 +185,225 @@ mod cli {
         Ok(text)
     }
 
+    /// The strings of one piece of a clap error's context (empty when
+    /// absent).
+    fn context(e: &clap::Error, kind: ContextKind) -> Vec<String> {
+        match e.get(kind) {
+            Some(ContextValue::String(s)) => vec![s.clone()],
+            Some(ContextValue::Strings(v)) => v.clone(),
+            Some(ContextValue::StyledStr(s)) => vec![s.to_string()],
+            Some(ContextValue::StyledStrs(v)) => v.iter().map(|s| s.to_string()).collect(),
+            Some(ContextValue::Number(n)) => vec![n.to_string()],
+            Some(ContextValue::Bool(b)) => vec![b.to_string()],
+            _ => Vec::new(),
+        }
+    }
+
+    /// The argument as the user names it: `--points <POINTS>` becomes
+    /// `--points`, the positional `[FILE]` becomes `FILE`.
+    fn argument_name(raw: &str) -> String {
+        let first = raw.split_whitespace().next().unwrap_or(raw);
+        first
+            .trim_matches(|c| matches!(c, '<' | '>' | '[' | ']'))
+            .trim_end_matches("...")
+            .to_string()
+    }
+
+    /// The subcommand the arguments were meant for: the first argument that
+    /// is not an option (the top level takes no positional argument).
+    fn subcommand_of(args: &[String]) -> Option<clap::Command> {
+        let root = Cli::command();
+        let name = args.iter().skip(1).find(|a| !a.starts_with('-'))?;
+        root.find_subcommand(name).cloned()
+    }
+
+    /// Everything `cmd` accepts, in words: its options and positionals.
+    fn accepted(cmd: &clap::Command) -> String {
+        let mut names: Vec<String> = cmd
+            .get_arguments()
+            .filter(|a| !a.is_hide_set())
+            .map(|a| match a.get_long() {
+                Some(long) => format!("--{long}"),
+                None => a
+                    .get_value_names()
+                    .and_then(|v| v.first())
+                    .map(|v| format!("{v} (a file or -)"))
+                    .unwrap_or_else(|| a.get_id().to_string()),
+            })
+            .collect();
+        names.push("--help".to_string());
+        names.join(", ")
+    }
+
+    /// The subcommands of the top level, in words.
+    fn subcommands() -> String {
+        Cli::command()
+            .get_subcommands()
+            .map(|c| c.get_name().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// What argument `name` (`--points`, `FILE`) of `cmd` allows, in words.
+    fn allowed_values(cmd: Option<&clap::Command>, name: &str) -> String {
+        let arg = cmd.and_then(|c| {
+            c.get_arguments().find(|a| match name.strip_prefix("--") {
+                Some(long) => a.get_long() == Some(long),
+                None => a
+                    .get_value_names()
+                    .is_some_and(|v| v.iter().any(|n| n == name)),
+            })
+        });
+        let Some(arg) = arg else {
+            return "see railcontact --help".to_string();
+        };
+        let values: Vec<String> = arg
+            .get_possible_values()
+            .iter()
+            .filter(|v| !v.is_hide_set())
+            .map(|v| v.get_name().to_string())
+            .collect();
+        if !values.is_empty() {
+            return values.join(", ");
+        }
+        match arg.get_id().as_str() {
+            "points" => format!("an integer, 2 <= points <= {MAX_POINTS}"),
+            "from" | "to" => "a number (a creepage, a spin in rad/m or a factor)".to_string(),
+            "file" => "a file name, or - for standard input".to_string(),
+            _ => "see railcontact --help".to_string(),
+        }
+    }
+
+    /// One line for a clap error (the CLI's error rule): the argument, the
+    /// value and what is allowed, from the error's kind and context.
+    fn argument_error(e: &clap::Error, args: &[String]) -> String {
+        let sub = subcommand_of(args);
+        let sub_name = sub
+            .as_ref()
+            .map(|c| format!("railcontact {}", c.get_name()))
+            .unwrap_or_else(|| "railcontact".to_string());
+        let arg = context(e, ContextKind::InvalidArg)
+            .first()
+            .map(|a| argument_name(a))
+            .unwrap_or_default();
+        let value = context(e, ContextKind::InvalidValue)
+            .first()
+            .cloned()
+            .unwrap_or_default();
+        let suggestion = {
+            let s: Vec<String> = [
+                ContextKind::SuggestedValue,
+                ContextKind::SuggestedArg,
+                ContextKind::SuggestedSubcommand,
+            ]
+            .into_iter()
+            .flat_map(|k| context(e, k))
+            .collect();
+            if s.is_empty() {
+                String::new()
+            } else {
+                format!(" (did you mean {}?)", s.join(" or "))
+            }
+        };
+        match e.kind() {
+            ErrorKind::InvalidValue => {
+                let valid = context(e, ContextKind::ValidValue);
+                let allowed = if valid.is_empty() {
+                    allowed_values(sub.as_ref(), &arg)
+                } else {
+                    valid.join(", ")
+                };
+                if value.is_empty() {
+                    format!("{arg} needs a value: allowed {allowed}")
+                } else {
+                    format!("{arg} = {value} is not allowed: allowed {allowed}{suggestion}")
+                }
+            }
+            ErrorKind::ValueValidation => format!(
+                "{arg} = {value} is not allowed: allowed {}",
+                allowed_values(sub.as_ref(), &arg)
+            ),
+            ErrorKind::UnknownArgument => match &sub {
+                Some(cmd) => format!(
+                    "{arg} is not an argument of {sub_name}: allowed {}{suggestion}",
+                    accepted(cmd)
+                ),
+                None => format!(
+                    "{arg} is not an argument of railcontact: allowed a subcommand ({}), --help, --version{suggestion}",
+                    subcommands()
+                ),
+            },
+            ErrorKind::InvalidSubcommand => {
+                let name = context(e, ContextKind::InvalidSubcommand)
+                    .first()
+                    .cloned()
+                    .unwrap_or_default();
+                format!(
+                    "subcommand = {name} is not allowed: allowed {}{suggestion}",
+                    subcommands()
+                )
+            }
+            ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                format!(
+                    "subcommand is missing: allowed {} (railcontact --help for more)",
+                    subcommands()
+                )
+            }
+            ErrorKind::MissingRequiredArgument => {
+                let missing: Vec<String> = context(e, ContextKind::InvalidArg)
+                    .iter()
+                    .map(|a| argument_name(a))
+                    .collect();
+                format!(
+                    "{} is missing for {sub_name}: allowed {}",
+                    missing.join(", "),
+                    sub.as_ref().map(accepted).unwrap_or_default()
+                )
+            }
+            ErrorKind::ArgumentConflict => {
+                let prior: Vec<String> = context(e, ContextKind::PriorArg)
+                    .iter()
+                    .map(|a| argument_name(a))
+                    .collect();
+                if prior.is_empty() || prior.iter().all(|p| *p == arg) {
+                    format!("{arg} is given more than once: allowed once")
+                } else {
+                    format!(
+                        "{arg} cannot be used with {}: allowed one of them",
+                        prior.join(", ")
+                    )
+                }
+            }
+            kind => {
+                let allowed = match &sub {
+                    Some(cmd) if !arg.is_empty() => allowed_values(Some(cmd), &arg),
+                    Some(cmd) => accepted(cmd),
+                    None => format!("a subcommand ({})", subcommands()),
+                };
+                let what = if arg.is_empty() { sub_name } else { arg };
+                format!("{what}: {kind}: allowed {allowed}")
+            }
+        }
+    }
+
     pub fn main() -> ExitCode {
-        let cli = Cli::parse();
+        let args: Vec<String> = std::env::args_os()
+            .map(|a| a.to_string_lossy().into_owned())
+            .collect();
+        let cli = match Cli::try_parse() {
+            Ok(cli) => cli,
+            Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
+                // --help, -h, help and --version: printed on stdout, status 0.
+                return match e.print() {
+                    Ok(()) => ExitCode::SUCCESS,
+                    Err(_) => ExitCode::from(2),
+                };
+            }
+            Err(e) => {
+                eprintln!("error: {}", argument_error(&e, &args).replace('\n', " "));
+                return ExitCode::from(2);
+            }
+        };
         let out = match cli.command {
             Command::Eval { file } => read_input(&file)
                 .and_then(|text| evaluate_json(&text).map_err(|e| e.to_string()))

@@ -365,3 +365,145 @@ fn eval_runs_the_exact_theory_with_either_scheme() {
         "{err}"
     );
 }
+
+/// Runs the CLI with `args` on the good case and asserts the error rule:
+/// status 2, nothing on stdout, one line on stderr starting `error: `.
+fn rejected_args(args: &[&str]) -> String {
+    let err = assert_rejected(&run(args, GOOD));
+    assert!(err.starts_with("error: "), "{args:?}: {err:?}");
+    err
+}
+
+#[test]
+fn bad_enum_values_name_the_argument_and_the_allowed_values() {
+    let err = rejected_args(&["sweep", "-", "--direction", "bogus"]);
+    assert_eq!(
+        err.trim_end(),
+        "error: --direction = bogus is not allowed: allowed longitudinal, lateral, spin, combined"
+    );
+    let err = rejected_args(&["map", "-", "--format", "png"]);
+    assert!(
+        err.contains("--format = png") && err.contains("allowed csv, svg"),
+        "{err}"
+    );
+    let err = rejected_args(&["map", "-", "--model", "contact"]);
+    assert!(
+        err.contains("--model = contact") && err.contains("allowed fastsim, exact"),
+        "{err}"
+    );
+}
+
+#[test]
+fn bad_numbers_name_the_argument_and_the_allowed_range() {
+    for args in [
+        &["sweep", "-", "--points", "abc"][..],
+        &["sweep", "-", "--points", "2.5"],
+        &["sweep", "-", "--points", "-3"],
+        &["sweep", "-", "--points=1e99"],
+    ] {
+        let err = rejected_args(args);
+        assert!(
+            err.contains("--points = ") && err.contains("allowed an integer, 2 <= points <= 2000"),
+            "{args:?}: {err}"
+        );
+    }
+    let err = rejected_args(&["sweep", "-", "--from", "x"]);
+    assert!(
+        err.contains("--from = x") && err.contains("allowed a number"),
+        "{err}"
+    );
+    let err = rejected_args(&["sweep", "-", "--to", "1,5"]);
+    assert!(
+        err.contains("--to = 1,5") && err.contains("allowed a number"),
+        "{err}"
+    );
+    // In range for clap, out of range for the sweep: the library's rule.
+    let err = rejected_args(&["sweep", "-", "--points", "2001"]);
+    assert!(
+        err.contains("points") && err.contains("2 <= points <= 2000"),
+        "{err}"
+    );
+}
+
+#[test]
+fn missing_values_name_the_argument_and_what_it_takes() {
+    let err = rejected_args(&["sweep", "-", "--direction"]);
+    assert!(
+        err.contains("--direction needs a value")
+            && err.contains("allowed longitudinal, lateral, spin, combined"),
+        "{err}"
+    );
+    let err = rejected_args(&["sweep", "-", "--to"]);
+    assert!(
+        err.contains("--to needs a value") && err.contains("allowed a number"),
+        "{err}"
+    );
+    let err = rejected_args(&["map", "-", "--format"]);
+    assert!(
+        err.contains("--format needs a value") && err.contains("allowed csv, svg"),
+        "{err}"
+    );
+}
+
+#[test]
+fn unknown_subcommands_and_options_are_one_line() {
+    let err = rejected_args(&["evl", "-"]);
+    assert!(
+        err.contains("subcommand = evl") && err.contains("allowed eval, sweep, map"),
+        "{err}"
+    );
+    let err = rejected_args(&[]);
+    assert!(
+        err.contains("subcommand is missing") && err.contains("allowed eval, sweep, map"),
+        "{err}"
+    );
+    let err = rejected_args(&["sweep", "-", "--bogus"]);
+    assert!(
+        err.contains("--bogus is not an argument of railcontact sweep")
+            && err.contains("--direction, --from, --to, --points"),
+        "{err}"
+    );
+    let err = rejected_args(&["eval", "-", "extra"]);
+    assert!(
+        err.contains("extra is not an argument of railcontact eval") && err.contains("FILE"),
+        "{err}"
+    );
+    let err = rejected_args(&["--bogus"]);
+    assert!(
+        err.contains("--bogus") && err.contains("allowed a subcommand (eval, sweep, map)"),
+        "{err}"
+    );
+    let err = rejected_args(&[
+        "sweep",
+        "-",
+        "--direction",
+        "spin",
+        "--direction",
+        "lateral",
+    ]);
+    assert!(err.contains("--direction is given more than once"), "{err}");
+}
+
+#[test]
+fn help_and_version_still_print_on_stdout_with_status_zero() {
+    for args in [
+        &["--help"][..],
+        &["-h"],
+        &["help"],
+        &["sweep", "--help"],
+        &["map", "-h"],
+        &["help", "eval"],
+    ] {
+        let out = run(args, "");
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains("Usage"), "{args:?}: {text}");
+        assert!(out.stderr.is_empty(), "{args:?}");
+    }
+    let out = run(&["--version"], "");
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8(out.stdout).unwrap().trim_end(),
+        "railcontact 0.1.0"
+    );
+}
