@@ -369,7 +369,16 @@ fn eval_runs_the_exact_theory_with_either_scheme() {
 /// Runs the CLI with `args` on the good case and asserts the error rule:
 /// status 2, nothing on stdout, one line on stderr starting `error: `.
 fn rejected_args(args: &[&str]) -> String {
-    let err = assert_rejected(&run(args, GOOD));
+    // The CLI may exit before it reads its input: a broken pipe is fine.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_railcontact"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the CLI starts");
+    let _ = child.stdin.take().unwrap().write_all(GOOD.as_bytes());
+    let err = assert_rejected(&child.wait_with_output().unwrap());
     assert!(err.starts_with("error: "), "{args:?}: {err:?}");
     err
 }
