@@ -44,7 +44,7 @@ WASM_OPT := node_modules/.bin/wasm-opt
 pkg: setup-wasm setup-node
 	CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 CARGO_PROFILE_RELEASE_PANIC=abort \
 	  cargo build --release --lib --target $(WASM_TARGET)
-	wasm-bindgen --target web --no-typescript --out-dir $(PKG) $(WASM)
+	wasm-bindgen --target web --out-dir $(PKG) $(WASM)
 	@if [ -x $(WASM_OPT) ]; then \
 	  if $(WASM_OPT) -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
 	       --enable-mutable-globals --enable-reference-types --enable-multivalue \

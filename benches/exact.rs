@@ -8,20 +8,16 @@
 //! `cargo bench --bench exact` (about 20 s).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
-use railcontact::exact::{ExactInput, ExactOptions, ExactScheme, ExactSolver};
+use railcontact::exact::{ExactOptions, ExactScheme, ExactSolver};
 use railcontact::hertz::ContactEllipse;
+use railcontact::material::Material;
 use std::time::Duration;
 
-fn input() -> ExactInput {
-    ExactInput {
-        shear_modulus: 8.2e10,
-        poisson_ratio: 0.28,
-        ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-        normal_load: 1e5,
-        friction: 0.3,
-        creepage: Creepage::new(1e-3, 5e-4, 0.3).unwrap(),
-    }
+fn contact() -> Contact {
+    let m = Material::from_shear(8.2e10, 0.28).unwrap();
+    Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap()
 }
 
 fn bench(c: &mut Criterion) {
@@ -29,7 +25,8 @@ fn bench(c: &mut Criterion) {
     g.warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(6))
         .sample_size(10);
-    let i = input();
+    let i = contact();
+    let w = Creepage::new(1e-3, 5e-4, 0.3).unwrap();
     for (scheme, name) in [
         (ExactScheme::SecondOrder, "second_order"),
         (ExactScheme::FirstOrder, "first_order"),
@@ -41,9 +38,9 @@ fn bench(c: &mut Criterion) {
                 ..ExactOptions::default()
             };
             let mut s = ExactSolver::new();
-            s.solve(&i, &o).unwrap();
+            s.solve(&i, &w, &o).unwrap();
             g.bench_function(format!("solve_{n}x{n}_partial_slip_{name}"), |b| {
-                b.iter(|| s.solve(black_box(&i), black_box(&o)).unwrap())
+                b.iter(|| s.solve(black_box(&i), black_box(&w), black_box(&o)).unwrap())
             });
         }
     }
@@ -55,7 +52,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("solve_40x40_cold", |b| {
         b.iter(|| {
             ExactSolver::new()
-                .solve(black_box(&i), black_box(&o))
+                .solve(black_box(&i), black_box(&w), black_box(&o))
                 .unwrap()
         })
     });

@@ -5,22 +5,21 @@
 //! by 10 000 for ns per element.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
-use railcontact::fastsim::{fastsim_curve, FastsimInput, FastsimOptions, FastsimSolver};
+use railcontact::fastsim::{fastsim_curve, FastsimOptions, FastsimSolver};
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::kalker_coefficients_tabulated;
+use railcontact::material::Material;
 use std::time::Duration;
 
-fn input() -> FastsimInput {
-    FastsimInput {
-        shear_modulus: 8.2e10,
-        ellipse: ContactEllipse::new(0.006, 0.006).unwrap(),
-        kalker: kalker_coefficients_tabulated(1.0, 0.25).unwrap(),
-        normal_load: 1e5,
-        friction: 0.3,
-        // About 19 % of the area slips (module docs, reference case).
-        creepage: Creepage::new(1e-3, 5e-4, 0.3).unwrap(),
-    }
+/// The reference contact of the module docs: b/a = 1, Kalker's nu = 1/4
+/// coefficients, N = 1e5 N, mu = 0.3.
+fn contact() -> Contact {
+    let m = Material::from_shear(8.2e10, 0.25).unwrap();
+    let e = ContactEllipse::new(0.006, 0.006).unwrap();
+    let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
+    Contact::with_coefficients(m, e, k, 1e5, 0.3).unwrap()
 }
 
 fn bench(c: &mut Criterion) {
@@ -29,17 +28,19 @@ fn bench(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(4))
         .sample_size(30);
 
-    let i = input();
+    let i = contact();
+    // About 19 % of the area slips (module docs, reference case).
+    let w = Creepage::new(1e-3, 5e-4, 0.3).unwrap();
     let o = FastsimOptions {
         nx: 100,
         ny: 100,
         ..FastsimOptions::default()
     };
     let mut s = FastsimSolver::new();
-    s.solve(&i, &o).unwrap();
+    s.solve(&i, &w, &o).unwrap();
     g.throughput(Throughput::Elements(10_000));
     g.bench_function("solve_100x100_partial_slip", |b| {
-        b.iter(|| s.solve(black_box(&i), black_box(&o)).unwrap())
+        b.iter(|| s.solve(black_box(&i), black_box(&w), black_box(&o)).unwrap())
     });
 
     let o40 = FastsimOptions {
@@ -47,13 +48,21 @@ fn bench(c: &mut Criterion) {
         ny: 40,
         ..FastsimOptions::default()
     };
-    let mut i_curve = i;
-    i_curve.creepage = Creepage::new(1e-2, 2e-3, 0.5).unwrap();
+    let unit = Creepage::new(1e-2, 2e-3, 0.5).unwrap();
     let scales: Vec<f64> = (0..100).map(|k| k as f64 / 99.0).collect();
     let mut s40 = FastsimSolver::new();
     g.throughput(Throughput::Elements(100 * 1600));
     g.bench_function("curve_100_points_40x40", |b| {
-        b.iter(|| fastsim_curve(&mut s40, black_box(&i_curve), &o40, black_box(&scales)).unwrap())
+        b.iter(|| {
+            fastsim_curve(
+                &mut s40,
+                black_box(&i),
+                black_box(&unit),
+                &o40,
+                black_box(&scales),
+            )
+            .unwrap()
+        })
     });
     g.finish();
 }

@@ -42,7 +42,7 @@
 
 use crate::creepage::{Creepage, LeftRight, WheelsetCreepages};
 use crate::contact::Contact;
-use crate::error::{check_closed, InputError};
+use crate::error::InputError;
 use crate::limits;
 use crate::linear::CreepForces;
 use serde::{Deserialize, Serialize};
@@ -67,13 +67,14 @@ impl ConstantCoefficients {
     /// Validated coefficients.
     ///
     /// # Errors
-    /// [`InputError::OutOfRange`] naming `f11`, `f22`, `f23` or `f33`.
+    /// [`InputError::OutOfRange`] naming `constant_coefficient.f11`, `.f22`,
+    /// `.f23` or `.f33`, the case's paths ([`limits::CONSTANT_F11`], ...).
     pub fn new(f11: f64, f22: f64, f23: f64, f33: f64) -> Result<Self, InputError> {
         Ok(ConstantCoefficients {
-            f11: check_closed("f11", f11, 0.0, 1e10, "0 N <= f11 <= 1e10 N")?,
-            f22: check_closed("f22", f22, 0.0, 1e10, "0 N <= f22 <= 1e10 N")?,
-            f23: check_closed("f23", f23, -1e9, 1e9, "-1e9 N m <= f23 <= 1e9 N m")?,
-            f33: check_closed("f33", f33, 0.0, 1e8, "0 N m^2 <= f33 <= 1e8 N m^2")?,
+            f11: limits::CONSTANT_F11.check(f11)?,
+            f22: limits::CONSTANT_F22.check(f22)?,
+            f23: limits::CONSTANT_F23.check(f23)?,
+            f33: limits::CONSTANT_F33.check(f33)?,
         })
     }
 
@@ -134,7 +135,8 @@ pub struct ConstantCoefficientForces {
 ///
 /// # Errors
 /// [`InputError::OutOfRange`] naming `normal_load`, `friction`, a
-/// coefficient (`f11`, ...) or a creepage (`creepage.longitudinal`, ...).
+/// coefficient (`constant_coefficient.f11`, ...) or a creepage
+/// (`creepage.longitudinal`, ...).
 pub fn creep_force_constant_coefficient(
     coefficients: &ConstantCoefficients,
     creepage: &Creepage,
@@ -224,13 +226,7 @@ pub fn creep_force_constant_coefficient_wheelset(
 /// # Errors
 /// [`InputError::OutOfRange`] naming `tangential_force` or `friction`.
 pub fn normal_load_at_adhesion_limit(tangential_force: f64, mu: f64) -> Result<f64, InputError> {
-    let ft = check_closed(
-        "tangential_force",
-        tangential_force,
-        -1e9,
-        1e9,
-        "-1e9 N <= F_t <= 1e9 N",
-    )?;
+    let ft = limits::TANGENTIAL_FORCE.check(tangential_force)?;
     let mu = limits::FRICTION.check(mu)?;
     Ok(ft.abs() / mu)
 }
@@ -268,7 +264,7 @@ mod tests {
             creep_force_constant_coefficient(&k, &c, 1e5, 0.3)
                 .unwrap_err()
                 .field(),
-            "f22"
+            "constant_coefficient.f22"
         );
         let k = ConstantCoefficients::seed004();
         assert_eq!(

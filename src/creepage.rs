@@ -73,14 +73,9 @@
 //! assert_eq!(c.right.longitudinal, -c.left.longitudinal);
 //! ```
 
-use crate::error::{check_closed, out_of_range, InputError};
-use crate::limits;
+use crate::error::InputError;
+use crate::limits::{self, Limit};
 use serde::{Deserialize, Serialize};
-
-/// Allowed range of xi and eta in words.
-pub const CREEPAGE_RANGE: &str = "-1 <= creepage <= 1";
-/// Allowed range of the spin in words.
-pub const SPIN_RANGE: &str = "-1000 rad/m <= spin <= 1000 rad/m";
 
 /// The three creepages at the contact centre.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -192,15 +187,15 @@ pub enum LateralFamily {
 /// ```
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `eta0` (|eta0| <= 1) or
-/// `contact_angle`.
+/// [`InputError::OutOfRange`] naming `eta0` ([`limits::PLANAR_LATERAL_CREEPAGE`])
+/// or `contact_angle` ([`limits::CONTACT_ANGLE`]).
 pub fn lateral_creepage_with_contact_angle(
     eta0: f64,
     gamma: f64,
     family: LateralFamily,
 ) -> Result<f64, InputError> {
-    let eta0 = check_closed("eta0", eta0, -1.0, 1.0, CREEPAGE_RANGE)?;
-    let gamma = check_contact_angle("contact_angle", gamma)?;
+    let eta0 = limits::PLANAR_LATERAL_CREEPAGE.check(eta0)?;
+    let gamma = limits::CONTACT_ANGLE.check(gamma)?;
     Ok(lateral_family_apply(eta0, gamma, family))
 }
 
@@ -223,20 +218,13 @@ fn lateral_family_apply(eta0: f64, gamma: f64, family: LateralFamily) -> f64 {
     }
 }
 
-/// Allowed range of a contact angle in words.
-pub const CONTACT_ANGLE_RANGE: &str = "-1.4 rad <= contact angle <= 1.4 rad";
-
-fn check_contact_angle(field: &'static str, g: f64) -> Result<f64, InputError> {
-    check_closed(field, g, -1.4, 1.4, CONTACT_ANGLE_RANGE)
-}
-
 /// The motion of a wheelset on straight track (or relative to a curved
 /// track's centreline, see [`CurveKinematics`]). Axes and signs: see the
 /// module docs. Small yaw angles are assumed (first order in psi).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WheelsetKinematics {
-    /// Running speed V [m/s], 0.1..=150 (default 20).
+    /// Running speed V [m/s], 0.1..=200, the ceiling of [`limits::SPEED`] (default 20).
     pub speed: f64,
     /// Nominal rolling radius r0 \[m\], 0.1..=1.5 (default 0.46).
     pub nominal_rolling_radius: f64,
@@ -334,14 +322,17 @@ pub struct WheelsetCreepages {
 /// ```
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming the input field (e.g. `speed`,
-/// `radii.conicity`, `contact_angle.left`), or the output creepage
-/// (`left.spin`, ...) when the motion gives a creepage outside the range of
-/// [`Creepage::new`].
+/// [`InputError::OutOfRange`] naming the input as the case writes it,
+/// `kinematics.straight_track.<field>` ([`limits`], e.g.
+/// `kinematics.straight_track.radii.conical.conicity`). When the motion
+/// gives a creepage outside the range of [`Creepage::new`], the error names
+/// the input whose term of that creepage is largest (e.g.
+/// `kinematics.straight_track.lateral_velocity` for eta = y'/V = 100), and
+/// its allowed text says the creepage must stay within its range.
 pub fn creepage_straight_track(
     input: &WheelsetKinematics,
 ) -> Result<WheelsetCreepages, InputError> {
-    wheelset_creepages(input, 0.0)
+    wheelset_creepages(input, None)
 }
 
 /// Creepages of a wheelset in a curve of signed radius R: the straight-track
@@ -374,117 +365,157 @@ pub fn creepage_straight_track(
 /// ```
 ///
 /// # Errors
-/// As [`creepage_straight_track`], and `curve_radius` when |R| < 10 m,
-/// |R| > 1e6 m or not finite.
+/// As [`creepage_straight_track`], the wheelset's fields under
+/// `kinematics.curve.wheelset.`, and `kinematics.curve.curve_radius`
+/// ([`limits::CURVE_RADIUS`]) when |R| < 10 m, |R| > 1e6 m or not finite.
 pub fn creepage_in_curve(input: &CurveKinematics) -> Result<WheelsetCreepages, InputError> {
-    let r = input.curve_radius;
-    if !(r.is_finite() && (10.0..=1e6).contains(&r.abs())) {
-        return Err(out_of_range(
-            "curve_radius",
-            r,
-            "10 m <= |R| <= 1e6 m (> 0 curve to the left)",
-        ));
+    let r = limits::CURVE_RADIUS.check(input.curve_radius)?;
+    wheelset_creepages(&input.wheelset, Some(r)).map_err(in_curve)
+}
+
+/// The wheelset's entries of [`limits`] carry the straight-track path; in a
+/// curve the same description sits at `kinematics.curve.wheelset`.
+fn in_curve(e: InputError) -> InputError {
+    const STRAIGHT: &str = "kinematics.straight_track.";
+    const CURVE: &str = "kinematics.curve.wheelset.";
+    let moved = |f: std::borrow::Cow<'static, str>| match f.strip_prefix(STRAIGHT) {
+        Some(rest) => format!("{CURVE}{rest}").into(),
+        None => f,
+    };
+    match e {
+        InputError::OutOfRange {
+            field,
+            value,
+            allowed,
+        } => InputError::OutOfRange {
+            field: moved(field),
+            value,
+            allowed,
+        },
+        InputError::Invalid { field, message } => InputError::Invalid {
+            field: moved(field),
+            message,
+        },
     }
-    wheelset_creepages(&input.wheelset, 1.0 / r).map_err(|e| {
-        if e.field().starts_with("left.") || e.field().starts_with("right.") {
-            e
-        } else {
-            e.within("wheelset")
+}
+
+/// One term of a computed creepage and the input that drives it.
+#[derive(Debug, Clone, Copy)]
+struct Term {
+    /// The term's contribution to the creepage.
+    value: f64,
+    /// The input's entry of [`limits`].
+    input: &'static Limit,
+    /// The input's value.
+    input_value: f64,
+}
+
+impl Term {
+    fn new(value: f64, input: &'static Limit, input_value: f64) -> Term {
+        Term {
+            value,
+            input,
+            input_value,
         }
-    })
+    }
+}
+
+/// Checks a creepage computed from the inputs against `output`'s range.
+/// Out of range, the error names the input of the largest term (an input
+/// the case has: every term of an input left at its default is zero or
+/// in range) and says which creepage must stay in which range.
+fn computed(
+    output: &Limit,
+    what: &str,
+    formula: &str,
+    value: f64,
+    terms: &[Term],
+) -> Result<f64, InputError> {
+    if output.contains(value) {
+        return Ok(value);
+    }
+    let largest = terms
+        .iter()
+        .filter(|t| t.value.is_finite() && t.value != 0.0)
+        .max_by(|a, b| a.value.abs().total_cmp(&b.value.abs()));
+    match largest {
+        Some(t) => Err(InputError::OutOfRange {
+            field: t.input.field.into(),
+            value: t.input_value,
+            allowed: format!(
+                "{}, and the resulting {what} {formula} = {value} must stay within {}",
+                t.input.allowed(),
+                output.allowed()
+            )
+            .into(),
+        }),
+        None => Err(output.error(value)),
+    }
 }
 
 struct Checked {
     v: f64,
     r0: f64,
     l0: f64,
+    /// eta0 = (y' + r0 phi_w') / V - psi.
     eta0: f64,
+    /// Its terms y'/V, r0 phi_w'/V and -psi.
+    eta0_terms: [Term; 3],
     yaw_rate: f64,
-    dr: LeftRight,
-    gamma: LeftRight,
+    /// dr_L, dr_R with the input that sets each.
+    dr: [Term; 2],
+    /// gamma_L, gamma_R with the input that sets each.
+    gamma: [Term; 2],
 }
 
 fn check_wheelset(k: &WheelsetKinematics) -> Result<Checked, InputError> {
-    let v = check_closed("speed", k.speed, 0.1, 150.0, "0.1 m/s <= V <= 150 m/s")?;
-    let r0 = check_closed(
-        "nominal_rolling_radius",
-        k.nominal_rolling_radius,
-        0.1,
-        1.5,
-        "0.1 m <= r0 <= 1.5 m",
-    )?;
-    let l0 = check_closed(
-        "half_contact_distance",
-        k.half_contact_distance,
-        0.2,
-        1.5,
-        "0.2 m <= l0 <= 1.5 m",
-    )?;
-    let y = check_closed(
-        "lateral_displacement",
-        k.lateral_displacement,
-        -0.1,
-        0.1,
-        "-0.1 m <= y <= 0.1 m",
-    )?;
-    let psi = check_closed(
-        "yaw_angle",
-        k.yaw_angle,
-        -0.2,
-        0.2,
-        "-0.2 rad <= psi <= 0.2 rad",
-    )?;
-    let yd = check_closed(
-        "lateral_velocity",
-        k.lateral_velocity,
-        -10.0,
-        10.0,
-        "-10 m/s <= y' <= 10 m/s",
-    )?;
-    let yaw_rate = check_closed(
-        "yaw_rate",
-        k.yaw_rate,
-        -10.0,
-        10.0,
-        "-10 rad/s <= psi' <= 10 rad/s",
-    )?;
-    let roll_rate = check_closed(
-        "roll_rate",
-        k.roll_rate,
-        -10.0,
-        10.0,
-        "-10 rad/s <= phi_w' <= 10 rad/s",
-    )?;
+    use limits::*;
+    let v = WHEELSET_SPEED.check(k.speed)?;
+    let r0 = WHEELSET_NOMINAL_ROLLING_RADIUS.check(k.nominal_rolling_radius)?;
+    let l0 = WHEELSET_HALF_CONTACT_DISTANCE.check(k.half_contact_distance)?;
+    let y = WHEELSET_LATERAL_DISPLACEMENT.check(k.lateral_displacement)?;
+    let psi = WHEELSET_YAW_ANGLE.check(k.yaw_angle)?;
+    let yd = WHEELSET_LATERAL_VELOCITY.check(k.lateral_velocity)?;
+    let yaw_rate = WHEELSET_YAW_RATE.check(k.yaw_rate)?;
+    let roll_rate = WHEELSET_ROLL_RATE.check(k.roll_rate)?;
     let (dr, cone_gamma) = match k.radii {
         RollingRadii::Conical { conicity } => {
-            let lambda = check_closed("radii.conicity", conicity, 0.0, 1.0, "0 <= lambda <= 1")?;
-            // seed 000 eq. 4.14: dr = +-lambda y
+            let lambda = WHEELSET_CONICITY.check(conicity)?;
+            // seed 000 eq. 4.14: dr = +-lambda y, set by y (lambda has a default)
+            let d = |dr| Term::new(dr, &WHEELSET_LATERAL_DISPLACEMENT, y);
             (
-                LeftRight {
-                    left: lambda * y,
-                    right: -lambda * y,
-                },
-                lambda.atan(),
+                [d(lambda * y), d(-lambda * y)],
+                Some(Term::new(lambda.atan(), &WHEELSET_CONICITY, lambda)),
             )
         }
         RollingRadii::Given(d) => {
-            const R: &str = "-0.05 m <= dr <= 0.05 m";
-            let left = check_closed("radii.given.left", d.left, -0.05, 0.05, R)?;
-            let right = check_closed("radii.given.right", d.right, -0.05, 0.05, R)?;
-            (LeftRight { left, right }, 0.0)
+            let left = WHEELSET_RADIUS_DEVIATION_LEFT.check(d.left)?;
+            let right = WHEELSET_RADIUS_DEVIATION_RIGHT.check(d.right)?;
+            (
+                [
+                    Term::new(left, &WHEELSET_RADIUS_DEVIATION_LEFT, left),
+                    Term::new(right, &WHEELSET_RADIUS_DEVIATION_RIGHT, right),
+                ],
+                None,
+            )
         }
     };
-    let gamma = match k.contact_angle {
-        Some(g) => LeftRight {
-            left: check_contact_angle("contact_angle.left", g.left)?,
-            right: check_contact_angle("contact_angle.right", g.right)?,
-        },
-        None => LeftRight::both(cone_gamma),
+    let gamma = match (k.contact_angle, cone_gamma) {
+        (Some(g), _) => {
+            let left = WHEELSET_CONTACT_ANGLE_LEFT.check(g.left)?;
+            let right = WHEELSET_CONTACT_ANGLE_RIGHT.check(g.right)?;
+            [
+                Term::new(left, &WHEELSET_CONTACT_ANGLE_LEFT, left),
+                Term::new(right, &WHEELSET_CONTACT_ANGLE_RIGHT, right),
+            ]
+        }
+        (None, Some(cone)) => [cone, cone],
+        (None, None) => [Term::new(0.0, &WHEELSET_CONTACT_ANGLE_LEFT, 0.0),
+            Term::new(0.0, &WHEELSET_CONTACT_ANGLE_RIGHT, 0.0)],
     };
     if let Some(c) = k.contact_c {
-        const R: &str = "1e-6 m <= c <= 1 m";
-        check_closed("contact_c.left", c.left, 1e-6, 1.0, R)?;
-        check_closed("contact_c.right", c.right, 1e-6, 1.0, R)?;
+        WHEELSET_CONTACT_C_LEFT.check(c.left)?;
+        WHEELSET_CONTACT_C_RIGHT.check(c.right)?;
     }
     Ok(Checked {
         v,
@@ -492,38 +523,112 @@ fn check_wheelset(k: &WheelsetKinematics) -> Result<Checked, InputError> {
         l0,
         // seed 000 eq. 4.17, seed 002 eq. 5; roll term: seed 001 eq. 15 in our axes
         eta0: (yd + r0 * roll_rate) / v - psi,
+        eta0_terms: [
+            Term::new(yd / v, &WHEELSET_LATERAL_VELOCITY, yd),
+            Term::new(r0 * roll_rate / v, &WHEELSET_ROLL_RATE, roll_rate),
+            Term::new(-psi, &WHEELSET_YAW_ANGLE, psi),
+        ],
         yaw_rate,
         dr,
         gamma,
     })
 }
 
-/// The common kernel; `curvature` = 1/R [1/m] (0 on straight track).
+/// The common kernel; `curve_radius` R \[m\] in a curve (None: straight
+/// track).
 fn wheelset_creepages(
     k: &WheelsetKinematics,
-    curvature: f64,
+    curve_radius: Option<f64>,
 ) -> Result<WheelsetCreepages, InputError> {
+    use limits::{
+        CURVE_RADIUS, LATERAL_CREEPAGE, LONGITUDINAL_CREEPAGE, SPIN_CREEPAGE, WHEELSET_YAW_RATE,
+    };
     let s = check_wheelset(k)?;
+    let curvature = curve_radius.map_or(0.0, |r| 1.0 / r);
+    let r = curve_radius.unwrap_or(f64::INFINITY);
+    let curve = |value| Term::new(value, &CURVE_RADIUS, r);
+    let yaw = |value| Term::new(value, &WHEELSET_YAW_RATE, s.yaw_rate);
     // Absolute yaw rate over V: psi'/V + 1/R (track frame turns at V/R).
     let yaw_per_m = s.yaw_rate / s.v + curvature;
-    // Longitudinal (module docs; seed 000 eqs. 4.14, 4.17), curve term -+l0/R.
-    let xi_l = -s.dr.left / s.r0 - s.l0 * yaw_per_m;
-    let xi_r = -s.dr.right / s.r0 + s.l0 * yaw_per_m;
-    // Lateral (seed 000 eqs. 4.15, 4.17; seed 001 eqs. 21/23 on request).
-    let eta = |g: f64| match k.lateral_family {
-        None => s.eta0,
-        Some(f) => lateral_family_apply(s.eta0, g, f),
+    let (xi_text, phi_text) = if curve_radius.is_some() {
+        ("-dr / r0 -+ l0 (psi'/V + 1/R)", "-+sin(gamma) / r0 + cos(gamma) (psi'/V + 1/R)")
+    } else {
+        ("-dr / r0 -+ l0 psi'/V", "-+sin(gamma) / r0 + cos(gamma) psi'/V")
     };
-    // Spin (seed 000 eq. 4.16; seed 003 eqs. 7-8 at t = 0).
-    let phi_l = -s.gamma.left.sin() / s.r0 + s.gamma.left.cos() * yaw_per_m;
-    let phi_r = s.gamma.right.sin() / s.r0 + s.gamma.right.cos() * yaw_per_m;
-    finish(
-        (xi_l, eta(s.gamma.left), phi_l),
-        (xi_r, eta(s.gamma.right), phi_r),
-        k.contact_c,
-    )
+    let eta0 = s.eta0;
+    let eta_text = match k.lateral_family {
+        None => "(y' + r0 phi_w') / V - psi",
+        Some(LateralFamily::Cosine) => "((y' + r0 phi_w') / V - psi) cos(gamma)",
+        Some(LateralFamily::InverseCosine) => "((y' + r0 phi_w') / V - psi) / cos(gamma)",
+    };
+    let wheel = |side: usize, sign: f64, name: &str| -> Result<Creepage, InputError> {
+        let (dr, g) = (s.dr[side], s.gamma[side]);
+        // Longitudinal (module docs; seed 000 eqs. 4.14, 4.17), curve term -+l0/R.
+        let xi_terms = [
+            Term { value: -dr.value / s.r0, ..dr },
+            yaw(-sign * s.l0 * s.yaw_rate / s.v),
+            curve(-sign * s.l0 * curvature),
+        ];
+        let xi = -dr.value / s.r0 - sign * s.l0 * yaw_per_m;
+        // Lateral (seed 000 eqs. 4.15, 4.17; seed 001 eqs. 21/23 on request).
+        let eta = match k.lateral_family {
+            None => eta0,
+            Some(f) => lateral_family_apply(eta0, g.value, f),
+        };
+        // Spin (seed 000 eq. 4.16; seed 003 eqs. 7-8 at t = 0).
+        let (sin, cos) = g.value.sin_cos();
+        let phi_terms = [
+            Term { value: -sign * sin / s.r0, ..g },
+            yaw(cos * s.yaw_rate / s.v),
+            curve(cos * curvature),
+        ];
+        let phi = -sign * sin / s.r0 + cos * yaw_per_m;
+        Ok(Creepage {
+            longitudinal: computed(
+                &LONGITUDINAL_CREEPAGE,
+                &format!("{name} longitudinal creepage"),
+                &format!("xi = {xi_text}"),
+                xi,
+                &xi_terms,
+            )?,
+            lateral: computed(
+                &LATERAL_CREEPAGE,
+                &format!("{name} lateral creepage"),
+                &format!("eta = {eta_text}"),
+                eta,
+                &s.eta0_terms,
+            )?,
+            spin: computed(
+                &SPIN_CREEPAGE,
+                &format!("{name} spin"),
+                &format!("phi = {phi_text}"),
+                phi,
+                &phi_terms,
+            )?,
+        })
+    };
+    let left = wheel(0, 1.0, "left")?;
+    let right = wheel(1, -1.0, "right")?;
+    Ok(with_dimensionless_spin(left, right, k.contact_c))
 }
 
+fn with_dimensionless_spin(
+    left: Creepage,
+    right: Creepage,
+    contact_c: Option<LeftRight>,
+) -> WheelsetCreepages {
+    WheelsetCreepages {
+        left,
+        right,
+        dimensionless_spin: contact_c.map(|c| LeftRight {
+            left: dimensionless_spin(left.spin, c.left),
+            right: dimensionless_spin(right.spin, c.right),
+        }),
+    }
+}
+
+/// Validates creepages computed by a form no case reaches (seed 003's),
+/// naming the output (`left.creepage.spin`, ...).
 fn finish(
     l: (f64, f64, f64),
     r: (f64, f64, f64),
@@ -531,14 +636,7 @@ fn finish(
 ) -> Result<WheelsetCreepages, InputError> {
     let left = Creepage::new(l.0, l.1, l.2).map_err(|e| e.within("left"))?;
     let right = Creepage::new(r.0, r.1, r.2).map_err(|e| e.within("right"))?;
-    Ok(WheelsetCreepages {
-        left,
-        right,
-        dimensionless_spin: contact_c.map(|c| LeftRight {
-            left: dimensionless_spin(left.spin, c.left),
-            right: dimensionless_spin(right.spin, c.right),
-        }),
-    })
+    Ok(with_dimensionless_spin(left, right, contact_c))
 }
 
 /// Seed 003, eq. 2: the range of the yaw angle of a rigid wheelset pair of
@@ -552,45 +650,22 @@ fn finish(
 /// ```
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `axle_spacing` (0.5..=30 m),
-/// `curve_radius` (10..=1e6 m, positive: the seed's geometry is unsigned),
-/// `lateral_displacement` (|y| <= 0.1 m), or `alpha_s` when the asin
-/// argument leaves -1..=1.
+/// [`InputError::OutOfRange`] naming `axle_spacing` ([`limits::AXLE_SPACING`]),
+/// `curve_radius` ([`limits::YAW_RANGE_CURVE_RADIUS`], positive: the seed's
+/// geometry is unsigned), `lateral_displacement`
+/// ([`limits::YAW_RANGE_LATERAL_DISPLACEMENT`]), or `alpha_s` when the asin
+/// argument leaves -1..=1 ([`limits::YAW_RANGE_SINE`]).
 pub fn yaw_angle_range_in_curve(
     axle_spacing: f64,
     curve_radius: f64,
     lateral_displacement: f64,
 ) -> Result<(f64, f64), InputError> {
-    let ap = check_closed(
-        "axle_spacing",
-        axle_spacing,
-        0.5,
-        30.0,
-        "0.5 m <= a_p <= 30 m",
-    )?;
-    let r = check_closed(
-        "curve_radius",
-        curve_radius,
-        10.0,
-        1e6,
-        "10 m <= R <= 1e6 m",
-    )?;
-    let y = check_closed(
-        "lateral_displacement",
-        lateral_displacement,
-        -0.1,
-        0.1,
-        "-0.1 m <= y <= 0.1 m",
-    )?;
+    let ap = limits::AXLE_SPACING.check(axle_spacing)?;
+    let r = limits::YAW_RANGE_CURVE_RADIUS.check(curve_radius)?;
+    let y = limits::YAW_RANGE_LATERAL_DISPLACEMENT.check(lateral_displacement)?;
     let alpha_c = (ap / (2.0 * r)).asin(); // seed 003 eq. 2
     let arg = (ap * ap + 2.0 * r * y - y * y) / (2.0 * r * ap); // seed 003 eq. 2
-    if !(-1.0..=1.0).contains(&arg) {
-        return Err(out_of_range(
-            "alpha_s",
-            arg,
-            "-1 <= (a_p^2 + 2 R y - y^2) / (2 R a_p) <= 1",
-        ));
-    }
+    let arg = limits::YAW_RANGE_SINE.check(arg)?;
     Ok((alpha_c, arg.asin()))
 }
 
@@ -610,7 +685,7 @@ pub struct Seed003CurveInput {
     /// e_c \[m\]: distance from the wheelset centre to the nominal rolling
     /// circle, 0.2..=1.5.
     pub half_contact_distance: f64,
-    /// Forward speed v [m/s], 0.1..=150.
+    /// Forward speed v [m/s], 0.1..=200.
     pub speed: f64,
     /// Time t \[s\], 0..=1e4: the seed's formulas carry the wheel's rotation
     /// angle v t / r.
@@ -646,56 +721,22 @@ pub struct Seed003CurveInput {
 /// the seed.
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming the input field, or `left.*` /
-/// `right.*` when a creepage leaves the range of [`Creepage::new`].
+/// [`InputError::OutOfRange`] naming the input field as `seed003.<field>`
+/// ([`limits`]), or `left.creepage.*` / `right.creepage.*` when a creepage
+/// leaves the range of [`Creepage::new`].
 pub fn creepage_in_curve_seed003(
     input: &Seed003CurveInput,
 ) -> Result<WheelsetCreepages, InputError> {
-    let r = check_closed(
-        "nominal_rolling_radius",
-        input.nominal_rolling_radius,
-        0.1,
-        1.5,
-        "0.1 m <= r <= 1.5 m",
-    )?;
-    let g = check_contact_angle("gamma", input.gamma)?;
-    let yc = check_closed(
-        "rolling_circle_shift",
-        input.rolling_circle_shift,
-        -0.1,
-        0.1,
-        "-0.1 m <= y_c <= 0.1 m",
-    )?;
-    let ec = check_closed(
-        "half_contact_distance",
-        input.half_contact_distance,
-        0.2,
-        1.5,
-        "0.2 m <= e_c <= 1.5 m",
-    )?;
-    let v = check_closed("speed", input.speed, 0.1, 150.0, "0.1 m/s <= v <= 150 m/s")?;
-    let t = check_closed("time", input.time, 0.0, 1e4, "0 s <= t <= 1e4 s")?;
-    let a_s = check_closed(
-        "yaw_angle",
-        input.yaw_angle,
-        -0.2,
-        0.2,
-        "-0.2 rad <= alpha_s <= 0.2 rad",
-    )?;
-    let a_v = check_closed(
-        "yaw_rate",
-        input.yaw_rate,
-        -10.0,
-        10.0,
-        "-10 rad/s <= alpha_v <= 10 rad/s",
-    )?;
-    let ycv = check_closed(
-        "lateral_velocity",
-        input.lateral_velocity,
-        -10.0,
-        10.0,
-        "-10 m/s <= y_cv <= 10 m/s",
-    )?;
+    use limits::*;
+    let r = SEED003_NOMINAL_ROLLING_RADIUS.check(input.nominal_rolling_radius)?;
+    let g = SEED003_GAMMA.check(input.gamma)?;
+    let yc = SEED003_ROLLING_CIRCLE_SHIFT.check(input.rolling_circle_shift)?;
+    let ec = SEED003_HALF_CONTACT_DISTANCE.check(input.half_contact_distance)?;
+    let v = SEED003_SPEED.check(input.speed)?;
+    let t = SEED003_TIME.check(input.time)?;
+    let a_s = SEED003_YAW_ANGLE.check(input.yaw_angle)?;
+    let a_v = SEED003_YAW_RATE.check(input.yaw_rate)?;
+    let ycv = SEED003_LATERAL_VELOCITY.check(input.lateral_velocity)?;
     let th = v * t / r;
     let (s, c) = th.sin_cos();
     // seed 003 eq. 3 (left) and eq. 4 (right)
@@ -716,7 +757,7 @@ pub fn creepage_in_curve_seed003(
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WheelSpeedKinematics {
-    /// Vehicle (wheelset centre) speed V [m/s], 0.1..=150.
+    /// Vehicle (wheelset centre) speed V [m/s], 0.1..=200.
     pub speed: f64,
     /// Wheel angular speeds omega_L, omega_R [rad/s], each 0..=2000 (equal
     /// for a solid axle, different for independently rotating wheels).
@@ -754,81 +795,75 @@ pub struct WheelSpeedKinematics {
 /// With omega = V / r0 on both wheels this equals [`creepage_straight_track`].
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming the input field, or `left.*` /
-/// `right.*` for a creepage out of the range of [`Creepage::new`] (e.g. a
-/// wheel spinning at many times the rolling speed).
+/// [`InputError::OutOfRange`] naming the input as the case writes it,
+/// `kinematics.wheel_speeds.<field>` ([`limits`]). A creepage out of the
+/// range of [`Creepage::new`] (e.g. a wheel spinning at many times the
+/// rolling speed) is reported against the input of its largest term (e.g.
+/// `kinematics.wheel_speeds.angular_speed.left`), with an allowed text that
+/// says the creepage must stay within its range.
 pub fn creepage_from_wheel_speeds(
     input: &WheelSpeedKinematics,
 ) -> Result<WheelsetCreepages, InputError> {
-    let v = check_closed("speed", input.speed, 0.1, 150.0, "0.1 m/s <= V <= 150 m/s")?;
-    const W: &str = "0 rad/s <= omega <= 2000 rad/s";
-    let wl = check_closed(
-        "angular_speed.left",
-        input.angular_speed.left,
-        0.0,
-        2000.0,
-        W,
-    )?;
-    let wr = check_closed(
-        "angular_speed.right",
-        input.angular_speed.right,
-        0.0,
-        2000.0,
-        W,
-    )?;
-    const RR: &str = "0.1 m <= r <= 1.5 m";
-    let rl = check_closed(
-        "rolling_radius.left",
-        input.rolling_radius.left,
-        0.1,
-        1.5,
-        RR,
-    )?;
-    let rr = check_closed(
-        "rolling_radius.right",
-        input.rolling_radius.right,
-        0.1,
-        1.5,
-        RR,
-    )?;
-    let l0 = check_closed(
-        "half_contact_distance",
-        input.half_contact_distance,
-        0.2,
-        1.5,
-        "0.2 m <= l0 <= 1.5 m",
-    )?;
-    let yd = check_closed(
-        "lateral_velocity",
-        input.lateral_velocity,
-        -10.0,
-        10.0,
-        "-10 m/s <= y' <= 10 m/s",
-    )?;
-    let psi = check_closed(
-        "yaw_angle",
-        input.yaw_angle,
-        -1.0,
-        1.0,
-        "-1 rad <= psi <= 1 rad",
-    )?;
-    let pd = check_closed(
-        "yaw_rate",
-        input.yaw_rate,
-        -10.0,
-        10.0,
-        "-10 rad/s <= psi' <= 10 rad/s",
-    )?;
-    let gl = check_contact_angle("contact_angle.left", input.contact_angle.left)?;
-    let gr = check_contact_angle("contact_angle.right", input.contact_angle.right)?;
-    // Longitudinal: xi = (V -+ l0 psi' - omega r) / V (our sign; = -seed 002 eqs. 4/10).
-    let xi_l = (v - l0 * pd - wl * rl) / v;
-    let xi_r = (v + l0 * pd - wr * rr) / v;
+    use limits::*;
+    let v = WHEEL_SPEEDS_SPEED.check(input.speed)?;
+    let wl = WHEEL_SPEEDS_ANGULAR_SPEED_LEFT.check(input.angular_speed.left)?;
+    let wr = WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT.check(input.angular_speed.right)?;
+    let rl = WHEEL_SPEEDS_ROLLING_RADIUS_LEFT.check(input.rolling_radius.left)?;
+    let rr = WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT.check(input.rolling_radius.right)?;
+    let l0 = WHEEL_SPEEDS_HALF_CONTACT_DISTANCE.check(input.half_contact_distance)?;
+    let yd = WHEEL_SPEEDS_LATERAL_VELOCITY.check(input.lateral_velocity)?;
+    let psi = WHEEL_SPEEDS_YAW_ANGLE.check(input.yaw_angle)?;
+    let pd = WHEEL_SPEEDS_YAW_RATE.check(input.yaw_rate)?;
+    let gl = WHEEL_SPEEDS_CONTACT_ANGLE_LEFT.check(input.contact_angle.left)?;
+    let gr = WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT.check(input.contact_angle.right)?;
     let eta = yd / v - psi; // seed 002 eqs. 5/11
-                            // Spin: (omega_wheel . n) / V (module docs).
-    let phi_l = (-wl * gl.sin() + pd * gl.cos()) / v;
-    let phi_r = (wr * gr.sin() + pd * gr.cos()) / v;
-    finish((xi_l, eta, phi_l), (xi_r, eta, phi_r), None)
+    let eta_terms = [
+        Term::new(yd / v, &WHEEL_SPEEDS_LATERAL_VELOCITY, yd),
+        Term::new(-psi, &WHEEL_SPEEDS_YAW_ANGLE, psi),
+    ];
+    let yaw = |value| Term::new(value, &WHEEL_SPEEDS_YAW_RATE, pd);
+    let wheel = |name: &str,
+                 sign: f64,
+                 w: f64,
+                 omega: &'static Limit,
+                 r: f64,
+                 g: f64|
+     -> Result<Creepage, InputError> {
+        // Longitudinal: xi = (V -+ l0 psi' - omega r) / V (our sign; = -seed 002 eqs. 4/10).
+        let xi = (v - sign * l0 * pd - w * r) / v;
+        // Spin: (omega_wheel . n) / V (module docs).
+        let (sin, cos) = g.sin_cos();
+        let phi = (-sign * w * sin + pd * cos) / v;
+        Ok(Creepage {
+            longitudinal: computed(
+                &LONGITUDINAL_CREEPAGE,
+                &format!("{name} longitudinal creepage"),
+                "xi = (V -+ l0 psi' - omega r) / V",
+                xi,
+                &[
+                    Term::new(-w * r / v, omega, w),
+                    yaw(-sign * l0 * pd / v),
+                ],
+            )?,
+            lateral: computed(
+                &LATERAL_CREEPAGE,
+                &format!("{name} lateral creepage"),
+                "eta = y'/V - psi",
+                eta,
+                &eta_terms,
+            )?,
+            spin: computed(
+                &SPIN_CREEPAGE,
+                &format!("{name} spin"),
+                "phi = (-+omega sin(gamma) + psi' cos(gamma)) / V",
+                phi,
+                &[Term::new(-sign * w * sin / v, omega, w), yaw(pd * cos / v)],
+            )?,
+        })
+    };
+    let left = wheel("left", 1.0, wl, &WHEEL_SPEEDS_ANGULAR_SPEED_LEFT, rl, gl)?;
+    let right = wheel("right", -1.0, wr, &WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT, rr, gr)?;
+    Ok(with_dimensionless_spin(left, right, None))
 }
 
 /// Seed 002's "total creepage" of a wheelset (eqs. 13-16; seed 004
@@ -864,12 +899,12 @@ pub struct TotalCreepage {
 /// ```
 ///
 /// # Errors
-/// [`InputError::OutOfRange`] naming `spin_length`.
+/// [`InputError::OutOfRange`] naming `spin_length` ([`limits::SPIN_LENGTH`]).
 pub fn total_creepage(
     w: &WheelsetCreepages,
     spin_length: f64,
 ) -> Result<TotalCreepage, InputError> {
-    let l = check_closed("spin_length", spin_length, 0.0, 1.0, "0 m <= L <= 1 m")?;
+    let l = limits::SPIN_LENGTH.check(spin_length)?;
     let lx = w.left.longitudinal + w.right.longitudinal; // seed 002 eq. 13
     let ly = w.left.lateral + w.right.lateral; // seed 002 eq. 14
     let lp = w.left.spin + w.right.spin; // seed 002 eq. 15
@@ -919,7 +954,10 @@ mod tests {
             speed: f64::NAN,
             ..WheelsetKinematics::default()
         };
-        assert_eq!(creepage_straight_track(&k).unwrap_err().field(), "speed");
+        assert_eq!(
+            creepage_straight_track(&k).unwrap_err().field(),
+            "kinematics.straight_track.speed"
+        );
     }
 
     #[test]
@@ -928,12 +966,15 @@ mod tests {
             wheelset: WheelsetKinematics::default(),
             curve_radius: 5.0,
         };
-        assert_eq!(creepage_in_curve(&k).unwrap_err().field(), "curve_radius");
+        assert_eq!(
+            creepage_in_curve(&k).unwrap_err().field(),
+            "kinematics.curve.curve_radius"
+        );
         k.curve_radius = 300.0;
         k.wheelset.radii = RollingRadii::Conical { conicity: 2.0 };
         assert_eq!(
             creepage_in_curve(&k).unwrap_err().field(),
-            "wheelset.radii.conicity"
+            "kinematics.curve.wheelset.radii.conical.conicity"
         );
     }
 
@@ -951,7 +992,58 @@ mod tests {
         };
         assert_eq!(
             creepage_from_wheel_speeds(&k).unwrap_err().field(),
-            "left.creepage.longitudinal"
+            "kinematics.wheel_speeds.angular_speed.left"
+        );
+    }
+
+    #[test]
+    fn computed_creepage_errors_name_the_driving_input() {
+        let k = WheelsetKinematics {
+            speed: 0.1,
+            lateral_velocity: 10.0,
+            ..WheelsetKinematics::default()
+        };
+        let e = creepage_straight_track(&k).unwrap_err();
+        assert_eq!(e.field(), "kinematics.straight_track.lateral_velocity");
+        assert_eq!(e.value(), Some(10.0));
+        assert!(e.allowed().unwrap().contains("-1 <= eta <= 1"), "{e}");
+        let c = CurveKinematics {
+            wheelset: WheelsetKinematics {
+                roll_rate: 10.0,
+                ..k
+            },
+            curve_radius: -300.0,
+        };
+        assert_eq!(
+            creepage_in_curve(&c).unwrap_err().field(),
+            "kinematics.curve.wheelset.lateral_velocity"
+        );
+        // The yaw rate dominates the longitudinal creepage at low speed.
+        let k = WheelsetKinematics {
+            speed: 0.1,
+            yaw_rate: 1.0,
+            ..WheelsetKinematics::default()
+        };
+        assert_eq!(
+            creepage_straight_track(&k).unwrap_err().field(),
+            "kinematics.straight_track.yaw_rate"
+        );
+    }
+
+    #[test]
+    fn kinematic_speeds_reach_the_case_speed_ceiling() {
+        let k = WheelsetKinematics {
+            speed: limits::SPEED.max,
+            ..WheelsetKinematics::default()
+        };
+        assert!(creepage_straight_track(&k).is_ok());
+        let k = WheelsetKinematics {
+            speed: limits::SPEED.max * 1.01,
+            ..k
+        };
+        assert_eq!(
+            creepage_straight_track(&k).unwrap_err().field(),
+            "kinematics.straight_track.speed"
         );
     }
 }

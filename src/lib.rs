@@ -92,6 +92,7 @@ pub mod linear;
 pub mod map;
 pub mod material;
 pub mod model;
+pub mod page;
 pub mod plot;
 pub mod power;
 pub mod surface;

@@ -124,9 +124,12 @@ impl Limit {
         let mut text = match self.bounds {
             Bounds::Closed => format!("{lo}{u} <= {s} <= {hi}{u}"),
             Bounds::OpenBelow => format!("{lo}{u} < {s} <= {hi}{u}"),
-            Bounds::Magnitude => {
+            // A surface radius (nullable) is signed by its shape; other
+            // magnitudes (a curve radius) say their sign in the label.
+            Bounds::Magnitude if self.nullable => {
                 format!("{lo}{u} <= |{s}| <= {hi}{u} (convex > 0, concave < 0)")
             }
+            Bounds::Magnitude => format!("{lo}{u} <= |{s}| <= {hi}{u}, either sign"),
         };
         if self.integer {
             text.push_str(", a whole number");
@@ -592,6 +595,54 @@ pub const ALL: &[Limit] = &[
     POLACH_A_RATIO,
     POLACH_B,
     SWEEP_POINTS,
+    WHEELSET_SPEED,
+    WHEELSET_NOMINAL_ROLLING_RADIUS,
+    WHEELSET_HALF_CONTACT_DISTANCE,
+    WHEELSET_LATERAL_DISPLACEMENT,
+    WHEELSET_YAW_ANGLE,
+    WHEELSET_LATERAL_VELOCITY,
+    WHEELSET_YAW_RATE,
+    WHEELSET_ROLL_RATE,
+    WHEELSET_CONICITY,
+    WHEELSET_RADIUS_DEVIATION_LEFT,
+    WHEELSET_RADIUS_DEVIATION_RIGHT,
+    WHEELSET_CONTACT_ANGLE_LEFT,
+    WHEELSET_CONTACT_ANGLE_RIGHT,
+    WHEELSET_CONTACT_C_LEFT,
+    WHEELSET_CONTACT_C_RIGHT,
+    CURVE_RADIUS,
+    WHEEL_SPEEDS_SPEED,
+    WHEEL_SPEEDS_ANGULAR_SPEED_LEFT,
+    WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT,
+    WHEEL_SPEEDS_ROLLING_RADIUS_LEFT,
+    WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT,
+    WHEEL_SPEEDS_HALF_CONTACT_DISTANCE,
+    WHEEL_SPEEDS_LATERAL_VELOCITY,
+    WHEEL_SPEEDS_YAW_ANGLE,
+    WHEEL_SPEEDS_YAW_RATE,
+    WHEEL_SPEEDS_CONTACT_ANGLE_LEFT,
+    WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT,
+    SEED003_NOMINAL_ROLLING_RADIUS,
+    SEED003_GAMMA,
+    SEED003_ROLLING_CIRCLE_SHIFT,
+    SEED003_HALF_CONTACT_DISTANCE,
+    SEED003_SPEED,
+    SEED003_TIME,
+    SEED003_YAW_ANGLE,
+    SEED003_YAW_RATE,
+    SEED003_LATERAL_VELOCITY,
+    AXLE_SPACING,
+    YAW_RANGE_CURVE_RADIUS,
+    YAW_RANGE_LATERAL_DISPLACEMENT,
+    YAW_RANGE_SINE,
+    PLANAR_LATERAL_CREEPAGE,
+    CONTACT_ANGLE,
+    SPIN_LENGTH,
+    CONSTANT_F11,
+    CONSTANT_F22,
+    CONSTANT_F23,
+    CONSTANT_F33,
+    TANGENTIAL_FORCE,
 ];
 
 /// The entry of a field path, if the table has one.
@@ -603,6 +654,484 @@ pub fn limit(field: &str) -> Option<&'static Limit> {
 pub fn page_fields() -> impl Iterator<Item = &'static Limit> {
     ALL.iter().filter(|l| l.display.is_some())
 }
+
+// ---- wheelset kinematics ----
+//
+// The wheelset of `kinematics.straight_track` is the same description as
+// `kinematics.curve.wheelset`: its entries carry the straight-track path,
+// and [`crate::creepage::creepage_in_curve`] moves an error to the curve's
+// path. Kinematic speeds keep a floor of 0.1 m/s (they divide) and the
+// ceiling of [`SPEED`].
+
+const fn quantity(
+    field: &'static str,
+    label: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    min: f64,
+    max: f64,
+) -> Limit {
+    range(Limit::base(field, label, symbol), unit, min, max)
+}
+
+/// Wheelset running speed V [m/s] (straight track; also the curve's wheelset).
+pub const WHEELSET_SPEED: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.speed",
+        "Wheelset running speed V",
+        "V",
+        "m/s",
+        0.1,
+        SPEED.max,
+    ),
+    20.0,
+);
+/// Nominal rolling radius r0 \[m\].
+pub const WHEELSET_NOMINAL_ROLLING_RADIUS: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.nominal_rolling_radius",
+        "Nominal rolling radius r0",
+        "r0",
+        "m",
+        0.1,
+        1.5,
+    ),
+    0.46,
+);
+/// Half the lateral distance between the contact points l0 \[m\].
+pub const WHEELSET_HALF_CONTACT_DISTANCE: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.half_contact_distance",
+        "Half contact distance l0",
+        "l0",
+        "m",
+        0.2,
+        1.5,
+    ),
+    0.75,
+);
+/// Lateral displacement y \[m\] of the wheelset, > 0 to the left.
+pub const WHEELSET_LATERAL_DISPLACEMENT: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.lateral_displacement",
+        "Lateral displacement y",
+        "y",
+        "m",
+        -0.1,
+        0.1,
+    ),
+    0.0,
+);
+/// Yaw angle psi \[rad\] (small angles: first order in psi).
+pub const WHEELSET_YAW_ANGLE: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.yaw_angle",
+        "Yaw angle ψ",
+        "psi",
+        "rad",
+        -0.2,
+        0.2,
+    ),
+    0.0,
+);
+/// Lateral velocity y' [m/s].
+pub const WHEELSET_LATERAL_VELOCITY: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.lateral_velocity",
+        "Lateral velocity y'",
+        "y'",
+        "m/s",
+        -10.0,
+        10.0,
+    ),
+    0.0,
+);
+/// Yaw rate psi' [rad/s].
+pub const WHEELSET_YAW_RATE: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.yaw_rate",
+        "Yaw rate ψ'",
+        "psi'",
+        "rad/s",
+        -10.0,
+        10.0,
+    ),
+    0.0,
+);
+/// Roll rate phi_w' [rad/s].
+pub const WHEELSET_ROLL_RATE: Limit = with_default(
+    quantity(
+        "kinematics.straight_track.roll_rate",
+        "Roll rate φw'",
+        "phi_w'",
+        "rad/s",
+        -10.0,
+        10.0,
+    ),
+    0.0,
+);
+/// Conicity (or equivalent conicity) lambda [-] of a conical wheelset.
+pub const WHEELSET_CONICITY: Limit = quantity(
+    "kinematics.straight_track.radii.conical.conicity",
+    "Conicity λ",
+    "lambda",
+    "",
+    0.0,
+    1.0,
+);
+/// Left rolling-radius deviation dr_L \[m\] from r0.
+pub const WHEELSET_RADIUS_DEVIATION_LEFT: Limit = quantity(
+    "kinematics.straight_track.radii.given.left",
+    "Left rolling-radius deviation dr_L",
+    "dr_L",
+    "m",
+    -0.05,
+    0.05,
+);
+/// Right rolling-radius deviation dr_R \[m\] from r0.
+pub const WHEELSET_RADIUS_DEVIATION_RIGHT: Limit = quantity(
+    "kinematics.straight_track.radii.given.right",
+    "Right rolling-radius deviation dr_R",
+    "dr_R",
+    "m",
+    -0.05,
+    0.05,
+);
+/// Left contact angle gamma_L \[rad\].
+pub const WHEELSET_CONTACT_ANGLE_LEFT: Limit = quantity(
+    "kinematics.straight_track.contact_angle.left",
+    "Left contact angle γL",
+    "gamma_L",
+    "rad",
+    -1.4,
+    1.4,
+);
+/// Right contact angle gamma_R \[rad\].
+pub const WHEELSET_CONTACT_ANGLE_RIGHT: Limit = quantity(
+    "kinematics.straight_track.contact_angle.right",
+    "Right contact angle γR",
+    "gamma_R",
+    "rad",
+    -1.4,
+    1.4,
+);
+/// Kalker's characteristic length c_L = sqrt(ab) \[m\] of the left contact.
+pub const WHEELSET_CONTACT_C_LEFT: Limit = quantity(
+    "kinematics.straight_track.contact_c.left",
+    "Left contact c = √(ab)",
+    "c_L",
+    "m",
+    1e-6,
+    1.0,
+);
+/// Kalker's characteristic length c_R = sqrt(ab) \[m\] of the right contact.
+pub const WHEELSET_CONTACT_C_RIGHT: Limit = quantity(
+    "kinematics.straight_track.contact_c.right",
+    "Right contact c = √(ab)",
+    "c_R",
+    "m",
+    1e-6,
+    1.0,
+);
+/// Signed curve radius R \[m\], > 0 for a curve to the left.
+pub const CURVE_RADIUS: Limit = {
+    let mut l = quantity(
+        "kinematics.curve.curve_radius",
+        "Curve radius R (> 0 curve to the left)",
+        "R",
+        "m",
+        10.0,
+        1e6,
+    );
+    l.bounds = Bounds::Magnitude;
+    l
+};
+/// Vehicle speed V [m/s] of the wheel-speed description.
+pub const WHEEL_SPEEDS_SPEED: Limit = quantity(
+    "kinematics.wheel_speeds.speed",
+    "Vehicle speed V",
+    "V",
+    "m/s",
+    0.1,
+    SPEED.max,
+);
+/// Left wheel angular speed omega_L [rad/s].
+pub const WHEEL_SPEEDS_ANGULAR_SPEED_LEFT: Limit = quantity(
+    "kinematics.wheel_speeds.angular_speed.left",
+    "Left wheel angular speed ωL",
+    "omega_L",
+    "rad/s",
+    0.0,
+    2000.0,
+);
+/// Right wheel angular speed omega_R [rad/s].
+pub const WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT: Limit = quantity(
+    "kinematics.wheel_speeds.angular_speed.right",
+    "Right wheel angular speed ωR",
+    "omega_R",
+    "rad/s",
+    0.0,
+    2000.0,
+);
+/// Left rolling radius r_L \[m\].
+pub const WHEEL_SPEEDS_ROLLING_RADIUS_LEFT: Limit = quantity(
+    "kinematics.wheel_speeds.rolling_radius.left",
+    "Left rolling radius rL",
+    "r_L",
+    "m",
+    0.1,
+    1.5,
+);
+/// Right rolling radius r_R \[m\].
+pub const WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT: Limit = quantity(
+    "kinematics.wheel_speeds.rolling_radius.right",
+    "Right rolling radius rR",
+    "r_R",
+    "m",
+    0.1,
+    1.5,
+);
+/// Half the lateral distance between the contacts l0 \[m\].
+pub const WHEEL_SPEEDS_HALF_CONTACT_DISTANCE: Limit = quantity(
+    "kinematics.wheel_speeds.half_contact_distance",
+    "Half contact distance l0",
+    "l0",
+    "m",
+    0.2,
+    1.5,
+);
+/// Lateral velocity y' [m/s].
+pub const WHEEL_SPEEDS_LATERAL_VELOCITY: Limit = quantity(
+    "kinematics.wheel_speeds.lateral_velocity",
+    "Lateral velocity y'",
+    "y'",
+    "m/s",
+    -10.0,
+    10.0,
+);
+/// Yaw angle psi \[rad\] (seed 002 goes to 0.925 rad).
+pub const WHEEL_SPEEDS_YAW_ANGLE: Limit = quantity(
+    "kinematics.wheel_speeds.yaw_angle",
+    "Yaw angle ψ",
+    "psi",
+    "rad",
+    -1.0,
+    1.0,
+);
+/// Yaw rate psi' [rad/s].
+pub const WHEEL_SPEEDS_YAW_RATE: Limit = quantity(
+    "kinematics.wheel_speeds.yaw_rate",
+    "Yaw rate ψ'",
+    "psi'",
+    "rad/s",
+    -10.0,
+    10.0,
+);
+/// Left contact angle gamma_L \[rad\].
+pub const WHEEL_SPEEDS_CONTACT_ANGLE_LEFT: Limit = quantity(
+    "kinematics.wheel_speeds.contact_angle.left",
+    "Left contact angle γL",
+    "gamma_L",
+    "rad",
+    -1.4,
+    1.4,
+);
+/// Right contact angle gamma_R \[rad\].
+pub const WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT: Limit = quantity(
+    "kinematics.wheel_speeds.contact_angle.right",
+    "Right contact angle γR",
+    "gamma_R",
+    "rad",
+    -1.4,
+    1.4,
+);
+
+// Inputs of the functions that no case reaches (seed 003's own form, its
+// yaw-angle range, the lateral-family conversion, the total creepage):
+// named by their argument or by `seed003.<field>`.
+
+/// Seed 003: nominal rolling radius r \[m\].
+pub const SEED003_NOMINAL_ROLLING_RADIUS: Limit = quantity(
+    "seed003.nominal_rolling_radius",
+    "Nominal rolling radius r",
+    "r",
+    "m",
+    0.1,
+    1.5,
+);
+/// Seed 003: gamma, conicity and contact angle \[rad\].
+pub const SEED003_GAMMA: Limit = quantity(
+    "seed003.gamma",
+    "Conicity and contact angle γ",
+    "gamma",
+    "rad",
+    -1.4,
+    1.4,
+);
+/// Seed 003: shift y_c of the instant rolling circle \[m\].
+pub const SEED003_ROLLING_CIRCLE_SHIFT: Limit = quantity(
+    "seed003.rolling_circle_shift",
+    "Rolling-circle shift y_c",
+    "y_c",
+    "m",
+    -0.1,
+    0.1,
+);
+/// Seed 003: distance e_c from the wheelset centre to the rolling circle \[m\].
+pub const SEED003_HALF_CONTACT_DISTANCE: Limit = quantity(
+    "seed003.half_contact_distance",
+    "Half contact distance e_c",
+    "e_c",
+    "m",
+    0.2,
+    1.5,
+);
+/// Seed 003: forward speed v [m/s].
+pub const SEED003_SPEED: Limit = quantity(
+    "seed003.speed",
+    "Forward speed v",
+    "v",
+    "m/s",
+    0.1,
+    SPEED.max,
+);
+/// Seed 003: time t \[s\].
+pub const SEED003_TIME: Limit = quantity("seed003.time", "Time t", "t", "s", 0.0, 1e4);
+/// Seed 003: yaw angle alpha_s \[rad\].
+pub const SEED003_YAW_ANGLE: Limit = quantity(
+    "seed003.yaw_angle",
+    "Yaw angle α_s",
+    "alpha_s",
+    "rad",
+    -0.2,
+    0.2,
+);
+/// Seed 003: yaw rate alpha_v [rad/s].
+pub const SEED003_YAW_RATE: Limit = quantity(
+    "seed003.yaw_rate",
+    "Yaw rate α_v",
+    "alpha_v",
+    "rad/s",
+    -10.0,
+    10.0,
+);
+/// Seed 003: lateral velocity y_cv [m/s].
+pub const SEED003_LATERAL_VELOCITY: Limit = quantity(
+    "seed003.lateral_velocity",
+    "Lateral velocity y_cv",
+    "y_cv",
+    "m/s",
+    -10.0,
+    10.0,
+);
+/// Seed 003 eq. 2: axle spacing a_p \[m\].
+pub const AXLE_SPACING: Limit = quantity(
+    "axle_spacing",
+    "Axle spacing a_p",
+    "a_p",
+    "m",
+    0.5,
+    30.0,
+);
+/// Seed 003 eq. 2: curve radius R \[m\] (unsigned geometry).
+pub const YAW_RANGE_CURVE_RADIUS: Limit =
+    quantity("curve_radius", "Curve radius R", "R", "m", 10.0, 1e6);
+/// Seed 003 eq. 2: lateral shift y \[m\].
+pub const YAW_RANGE_LATERAL_DISPLACEMENT: Limit = quantity(
+    "lateral_displacement",
+    "Lateral displacement y",
+    "y",
+    "m",
+    -0.1,
+    0.1,
+);
+/// Seed 003 eq. 2: the sine of alpha_s, (a_p^2 + 2 R y - y^2) / (2 R a_p).
+pub const YAW_RANGE_SINE: Limit = quantity(
+    "alpha_s",
+    "sin α_s = (a_p² + 2 R y − y²) / (2 R a_p)",
+    "(a_p^2 + 2 R y - y^2) / (2 R a_p)",
+    "",
+    -1.0,
+    1.0,
+);
+/// Planar lateral creepage eta0 [-] before the contact-angle family.
+pub const PLANAR_LATERAL_CREEPAGE: Limit = quantity(
+    "eta0",
+    "Planar lateral creepage η0",
+    "eta0",
+    "",
+    -1.0,
+    1.0,
+);
+/// Contact angle gamma \[rad\] of the lateral-family conversion.
+pub const CONTACT_ANGLE: Limit = quantity(
+    "contact_angle",
+    "Contact angle γ",
+    "gamma",
+    "rad",
+    -1.4,
+    1.4,
+);
+/// Length L \[m\] that makes the spin dimensionless in seed 002's total.
+pub const SPIN_LENGTH: Limit = quantity(
+    "spin_length",
+    "Spin length L",
+    "L",
+    "m",
+    0.0,
+    1.0,
+);
+
+// ---- constant creep coefficients ----
+
+/// Constant-coefficient model: longitudinal f11 \[N\].
+pub const CONSTANT_F11: Limit = quantity(
+    "constant_coefficient.f11",
+    "Longitudinal coefficient f11",
+    "f11",
+    "N",
+    0.0,
+    1e10,
+);
+/// Constant-coefficient model: lateral f22 \[N\].
+pub const CONSTANT_F22: Limit = quantity(
+    "constant_coefficient.f22",
+    "Lateral coefficient f22",
+    "f22",
+    "N",
+    0.0,
+    1e10,
+);
+/// Constant-coefficient model: lateral/spin coupling f23 [N m].
+pub const CONSTANT_F23: Limit = quantity(
+    "constant_coefficient.f23",
+    "Lateral/spin coefficient f23",
+    "f23",
+    "N m",
+    -1e9,
+    1e9,
+);
+/// Constant-coefficient model: spin f33 [N m^2] (default 0).
+pub const CONSTANT_F33: Limit = with_default(
+    quantity(
+        "constant_coefficient.f33",
+        "Spin coefficient f33",
+        "f33",
+        "N m^2",
+        0.0,
+        1e8,
+    ),
+    0.0,
+);
+/// Tangential force F_t \[N\] of the load at the adhesion limit.
+pub const TANGENTIAL_FORCE: Limit = quantity(
+    "tangential_force",
+    "Tangential force F_t",
+    "F_t",
+    "N",
+    -1e9,
+    1e9,
+);
 
 #[cfg(test)]
 mod tests {

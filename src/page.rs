@@ -464,9 +464,10 @@ pub fn contact_mode(case: &Value) -> Option<String> {
 }
 
 /// Gives the contact another way, keeping the ellipse where the new way
-/// can say it (semi-axes, curvatures and shape from the current Hertz
-/// solution); radii, which the ellipse does not determine, start from the
-/// first preset's.
+/// can say it (semi-axes always; curvatures and shape from the current
+/// Hertz solution, when the contact came from one); otherwise, and for
+/// radii (which the ellipse does not determine), it starts from the first
+/// preset's contact.
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming `contact` for an unknown mode.
@@ -1199,7 +1200,7 @@ mod tests {
     fn contact_modes_keep_the_ellipse() {
         let mut case = preset_case(0).unwrap();
         let a0 = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
-        for mode in ["semi_axes", "curvatures", "shape"] {
+        for mode in ["curvatures", "shape", "semi_axes"] {
             set_contact_mode(&mut case, mode).unwrap();
             let a = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
             assert!((a.a / a0.a - 1.0).abs() < 1e-9, "{mode}");

@@ -8,28 +8,35 @@
 //! the module docs: `cargo test --release --test exact_reference --
 //! --ignored --nocapture`.
 
+use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
-use railcontact::exact::{ExactInput, ExactOptions, ExactResult, ExactScheme, ExactSolver};
+use railcontact::exact::{ExactOptions, ExactResult, ExactScheme, ExactSolver};
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
+use railcontact::material::Material;
+use railcontact::InputError;
 
 const G: f64 = 8.2e10;
 const N: f64 = 1e5;
 const MU: f64 = 0.3;
 
-fn input(a: f64, b: f64, nu: f64, xi: f64, eta: f64, phi: f64) -> ExactInput {
-    ExactInput {
-        shear_modulus: G,
-        poisson_ratio: nu,
-        ellipse: ContactEllipse::new(a, b).unwrap(),
-        normal_load: N,
-        friction: MU,
-        creepage: Creepage::new(xi, eta, phi).unwrap(),
-    }
+/// The contact a x b, material G and nu, load N and friction mu.
+fn contact(a: f64, b: f64, nu: f64, load: f64, mu: f64) -> Contact {
+    let m = Material::from_shear(G, nu).unwrap();
+    Contact::new(m, ContactEllipse::new(a, b).unwrap(), load, mu).unwrap()
 }
 
-fn circle(xi: f64, eta: f64, phi: f64) -> ExactInput {
-    input(0.006, 0.006, 0.28, xi, eta, phi)
+/// The a x b contact with G, N, mu above.
+fn ellipse(a: f64, b: f64, nu: f64) -> Contact {
+    contact(a, b, nu, N, MU)
+}
+
+fn circle() -> Contact {
+    ellipse(0.006, 0.006, 0.28)
+}
+
+fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+    Creepage::new(xi, eta, phi).unwrap()
 }
 
 fn opts(n: usize, tolerance: f64) -> ExactOptions {
@@ -81,7 +88,7 @@ fn measured_coefficients_with(
     };
     let gc2 = G * c * c;
     let mut solve = |xi, eta, phi| {
-        let r = s.solve(&input(a, b, nu, xi, eta, phi), &o).unwrap();
+        let r = s.solve(&ellipse(a, b, nu), &creep(xi, eta, phi), &o).unwrap();
         assert!(r.converged, "{r:?}");
         assert_eq!(r.slip_fraction, 0.0, "linear theory: no slip");
         r
@@ -254,16 +261,14 @@ fn reciprocity_c23_from_fy_phi_equals_c23_from_mz_eta() {
 #[test]
 fn contact_user_guide_results() {
     let mut s = ExactSolver::new();
-    let case = |a: f64, b: f64, load: f64, mu: f64, eta: f64, phi: f64, xi: f64| ExactInput {
-        shear_modulus: G,
-        poisson_ratio: 0.28,
-        ellipse: ContactEllipse::new(a, b).unwrap(),
-        normal_load: load,
-        friction: mu,
-        creepage: Creepage::new(xi, eta, phi).unwrap(),
-    };
-    let tractcurv = case(6.3037e-3, 12.607e-3, 106_700.0, 0.33, 0.0, 0.0, 1e-5);
-    let fastsim = case(8e-3, 4e-3, 82_000.0, 0.3, -6.25e-4, 0.625, 0.0);
+    let tractcurv = (
+        contact(6.3037e-3, 12.607e-3, 0.28, 106_700.0, 0.33),
+        creep(1e-5, 0.0, 0.0),
+    );
+    let fastsim = (
+        contact(8e-3, 4e-3, 0.28, 82_000.0, 0.3),
+        creep(0.0, -6.25e-4, 0.625),
+    );
     let k = railcontact::kalker::kalker_coefficients(2.0, 0.28).unwrap();
     let linear = -G * 6.3037e-3 * 12.607e-3 * k.c11 * 1e-5;
     for scheme in [ExactScheme::FirstOrder, ExactScheme::SecondOrder] {
@@ -271,13 +276,13 @@ fn contact_user_guide_results() {
             scheme,
             ..opts(40, 1e-9)
         };
-        let r = s.solve(&tractcurv, &o).unwrap();
+        let r = s.solve(&tractcurv.0, &tractcurv.1, &o).unwrap();
         println!(
             "{scheme:?}: tractcurv Fx {} (CONTACT -247.0, linear {linear})",
             r.fx
         );
         assert!(r.converged && r.slip_fraction == 0.0);
-        let r2 = s.solve(&fastsim, &o).unwrap();
+        let r2 = s.solve(&fastsim.0, &fastsim.1, &o).unwrap();
         let fy = r2.fy / (0.3 * 82_000.0);
         println!("{scheme:?}: fastsim example Fy/(mu N) {fy} (CONTACT -0.61)");
         assert!(r2.converged && (fy + 0.61).abs() < 0.0022 * 0.61, "{fy}");
@@ -298,12 +303,12 @@ fn contact_user_guide_results() {
 fn large_creepage_saturates_at_mu_n_against_the_creepage() {
     let mut s = ExactSolver::new();
     let o = opts(30, 1e-8);
-    let r = s.solve(&circle(0.2, 0.0, 0.0), &o).unwrap();
+    let r = s.solve(&circle(), &creep(0.2, 0.0, 0.0), &o).unwrap();
     assert!(r.converged);
     assert_eq!(r.slip_fraction, 1.0);
     assert!(rel(-r.fx, MU * N) < 1e-3, "{}", r.fx);
     assert!(r.fy.abs() < 1e-9 * MU * N);
-    let r = s.solve(&circle(0.12, -0.16, 0.0), &o).unwrap();
+    let r = s.solve(&circle(), &creep(0.12, -0.16, 0.0), &o).unwrap();
     assert!(r.converged && r.slip_fraction == 1.0);
     let f = r.fx.hypot(r.fy);
     assert!(f <= MU * N * (1.0 + 1e-12) && f > 0.998 * MU * N, "{f}");
@@ -322,7 +327,7 @@ fn saturation_curve_is_monotone_and_bounded() {
     let mut last_slip = 0.0;
     for k in 1..=12 {
         let xi = 0.0015 * k as f64;
-        let r = s.solve(&circle(xi, 0.0, 0.0), &o).unwrap();
+        let r = s.solve(&circle(), &creep(xi, 0.0, 0.0), &o).unwrap();
         assert!(r.converged);
         let f = -r.fx;
         assert!(f > last && f <= MU * N * (1.0 + 1e-12), "xi {xi}: {f}");
@@ -339,10 +344,10 @@ fn saturation_curve_is_monotone_and_bounded() {
 fn forces_are_odd_in_the_creepage_and_mirror_in_y() {
     let mut s = ExactSolver::new();
     let o = opts(30, 1e-10);
-    let r = s.solve(&circle(1e-3, 5e-4, 0.3), &o).unwrap();
-    let m = s.solve(&circle(-1e-3, -5e-4, -0.3), &o).unwrap();
+    let r = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &o).unwrap();
+    let m = s.solve(&circle(), &creep(-1e-3, -5e-4, -0.3), &o).unwrap();
     assert!(rel(-m.fx, r.fx) < 1e-9 && rel(-m.fy, r.fy) < 1e-9 && rel(-m.mz, r.mz) < 1e-9);
-    let y = s.solve(&circle(1e-3, -5e-4, -0.3), &o).unwrap();
+    let y = s.solve(&circle(), &creep(1e-3, -5e-4, -0.3), &o).unwrap();
     // The sweep visits rows from y = -b: the mirror image agrees to the
     // iteration tolerance, not to rounding.
     assert!(rel(y.fx, r.fx) < 1e-7, "{} {}", y.fx, r.fx);
@@ -355,7 +360,7 @@ fn forces_are_odd_in_the_creepage_and_mirror_in_y() {
 fn pure_longitudinal_creepage_gives_no_lateral_force() {
     let mut s = ExactSolver::new();
     for xi in [1e-4, 1e-3, 3e-3] {
-        let r = s.solve(&circle(xi, 0.0, 0.0), &opts(30, 1e-10)).unwrap();
+        let r = s.solve(&circle(), &creep(xi, 0.0, 0.0), &opts(30, 1e-10)).unwrap();
         assert!(r.fy.abs() < 1e-7 * r.fx.abs(), "{r:?}");
         assert!(r.mz.abs() < 1e-7 * r.fx.abs() * 0.006, "{r:?}");
     }
@@ -368,7 +373,7 @@ fn pure_longitudinal_creepage_gives_no_lateral_force() {
 fn slip_starts_at_the_trailing_edge() {
     let mut s = ExactSolver::new();
     let o = opts(30, 1e-9);
-    let r = s.solve(&circle(1e-3, 0.0, 0.0), &o).unwrap();
+    let r = s.solve(&circle(), &creep(1e-3, 0.0, 0.0), &o).unwrap();
     assert!(r.slip_fraction > 0.05 && r.slip_fraction < 0.6, "{r:?}");
     let m = s.map();
     // Elements are stored row by row, each from the leading edge.
@@ -379,7 +384,7 @@ fn slip_starts_at_the_trailing_edge() {
         while e + 1 < m.x.len() && m.y[e + 1] == m.y[k] {
             e += 1;
         }
-        let row = &m.slipping[k..=e];
+        let row = &m.slip[k..=e];
         assert!(m.x[k] > m.x[e], "row from the leading edge");
         if row.contains(&1) {
             rows_with_slip += 1;
@@ -401,7 +406,7 @@ fn slip_starts_at_the_trailing_edge() {
     assert!(rows_with_slip > 10);
     // The slip opposes the traction where it slips, and is zero in adhesion.
     for e in 0..m.x.len() {
-        if m.slipping[e] == 1 {
+        if m.slip[e] == 1 {
             let dot = m.px[e] * m.sx[e] + m.py[e] * m.sy[e];
             assert!(dot <= 0.0);
             let p = m.px[e].hypot(m.py[e]);
@@ -418,13 +423,13 @@ fn slip_starts_at_the_trailing_edge() {
 #[test]
 fn map_sums_to_the_totals() {
     let mut s = ExactSolver::new();
-    let r = s.solve(&circle(1e-3, 5e-4, 0.3), &opts(20, 1e-8)).unwrap();
+    let r = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(20, 1e-8)).unwrap();
     let m = s.map();
     let da = m.dx[0] * m.dy[0];
     let fx: f64 = m.px.iter().sum::<f64>() * da;
     let fy: f64 = m.py.iter().sum::<f64>() * da;
     assert!(rel(fx, r.fx) < 1e-12 && rel(fy, r.fy) < 1e-12);
-    let slip = m.slipping.iter().filter(|&&v| v == 1).count() as f64 / m.x.len() as f64;
+    let slip = m.slip.iter().filter(|&&v| v == 1).count() as f64 / m.x.len() as f64;
     assert!((slip - r.slip_fraction).abs() < 1e-15);
     let load: f64 = m.pressure.iter().sum::<f64>() * da;
     assert!(rel(load, N) < 1e-12);
@@ -457,7 +462,7 @@ fn friction_power_matches_the_work_of_the_creep_forces() {
                 scheme,
                 ..opts(n, 1e-9)
             };
-            let r = s.solve(&circle(xi, eta, phi), &o).unwrap();
+            let r = s.solve(&circle(), &creep(xi, eta, phi), &o).unwrap();
             let work = -(r.fx * xi + r.fy * eta + r.mz * phi);
             assert_eq!(work, r.creep_work_per_speed);
             println!(
@@ -485,7 +490,7 @@ fn friction_power_matches_the_work_of_the_creep_forces() {
 #[test]
 fn zero_creepage_gives_zero_forces() {
     let r = ExactSolver::new()
-        .solve(&circle(0.0, 0.0, 0.0), &opts(16, 1e-9))
+        .solve(&circle(), &creep(0.0, 0.0, 0.0), &opts(16, 1e-9))
         .unwrap();
     assert_eq!((r.fx, r.fy, r.mz), (0.0, 0.0, 0.0));
     assert_eq!(r.slip_fraction, 0.0);
@@ -497,15 +502,15 @@ fn zero_creepage_gives_zero_forces() {
 #[test]
 fn tiny_friction_and_range_end_loads_are_finite() {
     let mut s = ExactSolver::new();
-    let mut i = circle(1e-3, 0.0, 0.0);
-    i.friction = 1e-3;
-    let r = s.solve(&i, &opts(16, 1e-9)).unwrap();
+    let tiny = contact(0.006, 0.006, 0.28, N, 1e-3);
+    let r = s.solve(&tiny, &creep(1e-3, 0.0, 0.0), &opts(16, 1e-9)).unwrap();
     assert!(r.converged && r.slip_fraction == 1.0);
     assert!(rel(-r.fx, 1e-3 * N) < 2e-3, "{r:?}");
     for load in [1e-3, 1e7] {
-        let mut i = circle(1e-3, 1e-3, 1.0);
-        i.normal_load = load;
-        let r = s.solve(&i, &ExactOptions::default()).unwrap();
+        let c = contact(0.006, 0.006, 0.28, load, MU);
+        let r = s
+            .solve(&c, &creep(1e-3, 1e-3, 1.0), &ExactOptions::default())
+            .unwrap();
         assert!(r.fx.is_finite() && r.fy.is_finite() && r.mz.is_finite());
         assert!(r.fx.hypot(r.fy) <= MU * load * (1.0 + 1e-12));
     }
@@ -516,7 +521,7 @@ fn tiny_friction_and_range_end_loads_are_finite() {
 fn non_converged_solve_is_reported_not_hidden() {
     let r = ExactSolver::new()
         .solve(
-            &circle(1e-3, 5e-4, 0.3),
+            &circle(), &creep(1e-3, 5e-4, 0.3),
             &ExactOptions {
                 n: 30,
                 max_iterations: 3,
@@ -529,42 +534,38 @@ fn non_converged_solve_is_reported_not_hidden() {
     assert!(r.residual > 1e-12 && r.residual < 1.0);
 }
 
-/// Bad options and inputs are typed errors naming the field.
+/// Bad options are typed errors naming the field; bad inputs are caught
+/// where the contact is made (`Contact::new`), naming the field.
 #[test]
 fn bad_input_names_the_field() {
     let mut s = ExactSolver::new();
-    let i = circle(1e-3, 0.0, 0.0);
+    let (c, w) = (circle(), creep(1e-3, 0.0, 0.0));
     for (n, ok) in [(0, false), (1, false), (2, true), (120, true), (121, false)] {
         let o = ExactOptions {
             n,
             max_iterations: 1,
             ..ExactOptions::default()
         };
-        let r = s.solve(&i, &o);
+        let r = s.solve(&c, &w, &o);
         assert_eq!(r.is_ok(), ok, "n = {n}");
         if let Err(e) = r {
             assert_eq!(e.field(), "exact.n");
             assert!(e.to_string().contains("2 <= n <= 120"));
         }
     }
-    let mut bad = i;
-    bad.friction = f64::NAN;
-    assert_eq!(
-        s.solve(&bad, &ExactOptions::default()).unwrap_err().field(),
-        "friction"
-    );
-    let mut bad = i;
-    bad.shear_modulus = 0.0;
-    assert_eq!(
-        s.solve(&bad, &ExactOptions::default()).unwrap_err().field(),
-        "material.shear_modulus"
-    );
-    let mut bad = i;
-    bad.ellipse.a = f64::INFINITY;
-    assert_eq!(
-        s.solve(&bad, &ExactOptions::default()).unwrap_err().field(),
-        "contact.a"
-    );
+    let (m, e) = (*c.material(), *c.ellipse());
+    let field = |r: Result<Contact, InputError>| r.unwrap_err().field().to_string();
+    assert_eq!(field(Contact::new(m, e, N, f64::NAN)), "friction");
+    let g0 = Material {
+        shear_modulus: 0.0,
+        ..m
+    };
+    assert_eq!(field(Contact::new(g0, e, N, MU)), "material.shear_modulus");
+    let inf = ContactEllipse {
+        a: f64::INFINITY,
+        ..e
+    };
+    assert_eq!(field(Contact::new(m, inf, N, MU)), "contact.semi_axes.a");
 }
 
 /// Partial slip: the force lies between zero and linear theory (the
@@ -574,7 +575,7 @@ fn bad_input_names_the_field() {
 #[test]
 fn partial_slip_lies_below_linear_theory() {
     let mut s = ExactSolver::new();
-    let r: ExactResult = s.solve(&circle(1e-3, 5e-4, 0.3), &opts(40, 1e-8)).unwrap();
+    let r: ExactResult = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(40, 1e-8)).unwrap();
     let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
     let c = 0.006;
     let fx_lin = -G * c * c * k.c11 * 1e-3;
@@ -638,7 +639,7 @@ fn print_partial_slip() {
             scheme: scheme_from_env(),
             ..opts(n, 1e-6)
         };
-        let r = s.solve(&circle(1e-3, 5e-4, 0.3), &o).unwrap();
+        let r = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &o).unwrap();
         println!(
             "| {n} | {:.1} | {:.1} | {:.3} | {:.4} | {:.3} | {:.3} | {} | {:.3} s |",
             r.fx,
@@ -658,7 +659,7 @@ fn print_partial_slip() {
 #[ignore]
 fn print_slip_pattern() {
     let mut s = ExactSolver::new();
-    s.solve(&circle(1e-3, 0.0, 0.0), &opts(30, 1e-9)).unwrap();
+    s.solve(&circle(), &creep(1e-3, 0.0, 0.0), &opts(30, 1e-9)).unwrap();
     let m = s.map();
     let mut k = 0;
     while k < m.x.len() {
@@ -666,7 +667,7 @@ fn print_slip_pattern() {
         while e + 1 < m.x.len() && m.y[e + 1] == m.y[k] {
             e += 1;
         }
-        let line: String = m.slipping[k..=e]
+        let line: String = m.slip[k..=e]
             .iter()
             .map(|&v| if v == 1 { 'S' } else { '.' })
             .collect();
@@ -680,9 +681,9 @@ fn print_slip_pattern() {
 #[ignore]
 fn print_timing() {
     let mut s = ExactSolver::new();
-    let i = circle(1e-3, 5e-4, 0.3);
+    let (c, w) = (circle(), creep(1e-3, 5e-4, 0.3));
     for n in [40, 60] {
-        let r0 = s.solve(&i, &opts(n, 1e-11)).unwrap();
+        let r0 = s.solve(&c, &w, &opts(n, 1e-11)).unwrap();
         let p0: Vec<f64> = s
             .map()
             .px
@@ -693,7 +694,7 @@ fn print_timing() {
         let mu_p0 = MU * 1.5 * N / (std::f64::consts::PI * 36e-6);
         for tol in [1e-4, 1e-5, 1e-6, 1e-8] {
             let t = std::time::Instant::now();
-            let r = s.solve(&i, &opts(n, tol)).unwrap();
+            let r = s.solve(&c, &w, &opts(n, tol)).unwrap();
             let el = t.elapsed().as_secs_f64();
             let m = s.map();
             let err =
@@ -725,12 +726,12 @@ fn extreme_shapes_and_spin_converge_with_default_options() {
     for ba in [0.05, 1.0, 20.0] {
         let (a, b) = (0.006 / f64::sqrt(ba), 0.006 * f64::sqrt(ba));
         for (xi, eta, phi) in [(1e-3, 0.0, 0.0), (0.0, 0.0, 1.0), (2e-3, -1e-3, 5.0)] {
-            let i = input(a, b, 0.28, xi, eta, phi);
+            let c = ellipse(a, b, 0.28);
             let o = ExactOptions {
                 n: 24,
                 ..ExactOptions::default()
             };
-            let r = s.solve(&i, &o).unwrap();
+            let r = s.solve(&c, &creep(xi, eta, phi), &o).unwrap();
             assert!(r.converged, "b/a {ba} ({xi}, {eta}, {phi}): {r:?}");
             assert!(r.fx.hypot(r.fy) <= MU * N * (1.0 + 1e-12));
             assert!(r.mz.is_finite() && r.friction_power_per_speed >= 0.0);

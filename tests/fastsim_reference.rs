@@ -2,13 +2,15 @@
 //! continuum solutions of Kalker's simplified theory (closed forms
 //! evaluated with mpmath), energy identities and limits.
 
+use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
 use railcontact::fastsim::{
-    fastsim_curve, flexibilities_kalker, FastsimInput, FastsimOptions, FastsimResult,
-    FastsimSolver, Flexibility, TractionBound,
+    fastsim_curve, flexibilities_kalker, FastsimOptions, FastsimResult, FastsimSolver,
+    Flexibility, TractionBound,
 };
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
+use railcontact::material::Material;
 use std::f64::consts::PI;
 
 const G: f64 = 8.2e10;
@@ -21,23 +23,19 @@ fn k_circle() -> KalkerCoefficients {
     kalker_coefficients_tabulated(1.0, 0.25).unwrap()
 }
 
-fn input(a: f64, b: f64, k: KalkerCoefficients, xi: f64, eta: f64, phi: f64) -> FastsimInput {
-    FastsimInput {
-        shear_modulus: G,
-        ellipse: ContactEllipse::new(a, b).unwrap(),
-        kalker: k,
-        normal_load: N,
-        friction: MU,
-        creepage: Creepage {
-            longitudinal: xi,
-            lateral: eta,
-            spin: phi,
-        },
-    }
+/// The contact a x b with the coefficients `k` (G, N, mu above; FASTSIM
+/// does not use nu, given as the coefficients' 0.25).
+fn contact(a: f64, b: f64, k: KalkerCoefficients) -> Contact {
+    let m = Material::from_shear(G, 0.25).unwrap();
+    Contact::with_coefficients(m, ContactEllipse::new(a, b).unwrap(), k, N, MU).unwrap()
 }
 
-fn circle(xi: f64, eta: f64, phi: f64) -> FastsimInput {
-    input(0.006, 0.006, k_circle(), xi, eta, phi)
+fn circle() -> Contact {
+    contact(0.006, 0.006, k_circle())
+}
+
+fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+    Creepage::new(xi, eta, phi).unwrap()
 }
 
 fn opts(n: usize, bound: TractionBound, flexibility: Flexibility) -> FastsimOptions {
@@ -53,8 +51,8 @@ fn three(n: usize) -> FastsimOptions {
     opts(n, TractionBound::Elliptic, Flexibility::Three)
 }
 
-fn solve(i: &FastsimInput, o: &FastsimOptions) -> FastsimResult {
-    FastsimSolver::new().solve(i, o).unwrap()
+fn solve(c: &Contact, w: &Creepage, o: &FastsimOptions) -> FastsimResult {
+    FastsimSolver::new().solve(c, w, o).unwrap()
 }
 
 fn rel(x: f64, reference: f64) -> f64 {
@@ -73,13 +71,13 @@ fn linear_theory_coefficients_recovered_for_several_b_over_a() {
         let c = f64::sqrt(a * b);
         for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
             let o = opts(200, bound, Flexibility::Three);
-            let r = solve(&input(a, b, k, 1e-7, 0.0, 0.0), &o);
+            let r = solve(&contact(a, b, k), &creep(1e-7, 0.0, 0.0), &o);
             assert_eq!(r.slip_fraction, 0.0);
             let c11 = -r.fx / (G * c * c * 1e-7);
-            let r = solve(&input(a, b, k, 0.0, 1e-7, 0.0), &o);
+            let r = solve(&contact(a, b, k), &creep(0.0, 1e-7, 0.0), &o);
             assert_eq!(r.slip_fraction, 0.0);
             let c22 = -r.fy / (G * c * c * 1e-7);
-            let r = solve(&input(a, b, k, 0.0, 0.0, 1e-5), &o);
+            let r = solve(&contact(a, b, k), &creep(0.0, 0.0, 1e-5), &o);
             assert_eq!(r.slip_fraction, 0.0);
             let c23 = -r.fy / (G * c * c * c * 1e-5);
             println!(
@@ -108,11 +106,11 @@ fn spin_moment_follows_the_simplified_theory_not_c33() {
         let (a, b) = (0.006 / f64::sqrt(b_over_a), 0.006 * f64::sqrt(b_over_a));
         let c = f64::sqrt(a * b);
         let o = three(200);
-        let r = solve(&input(a, b, k, 0.0, 1e-7, 0.0), &o);
+        let r = solve(&contact(a, b, k), &creep(0.0, 1e-7, 0.0), &o);
         let mz_eta = 3.0 * PI / 32.0 * G * k.c22 * a * a * b * 1e-7;
         assert!(rel(r.mz, mz_eta) < 1e-4, "{} vs {mz_eta}", r.mz);
         let ratio_23 = r.mz / (G * c.powi(3) * k.c23 * 1e-7);
-        let r = solve(&input(a, b, k, 0.0, 0.0, 1e-5), &o);
+        let r = solve(&contact(a, b, k), &creep(0.0, 0.0, 1e-5), &o);
         let mz_phi = -32.0 / (15.0 * PI) * G * k.c23 * a.sqrt() * b.powf(3.5) * 1e-5;
         assert!(rel(r.mz, mz_phi) < 1e-4, "{} vs {mz_phi}", r.mz);
         let ratio_33 = -r.mz / (G * c.powi(4) * k.c33 * 1e-5);
@@ -222,7 +220,7 @@ fn continuum_simplified_theory_pure_longitudinal() {
     let mut s = FastsimSolver::new();
     for (xi, bound, fx, slip, power) in CONTINUUM {
         let r = s
-            .solve(&circle(xi, 0.0, 0.0), &opts(400, bound, Flexibility::Three))
+            .solve(&circle(), &creep(xi, 0.0, 0.0), &opts(400, bound, Flexibility::Three))
             .unwrap();
         println!(
             "xi {xi} {bound:?}: Fx err {:.1e}, slip {:.4} vs {slip:.4}, W err {:.1e}",
@@ -253,7 +251,7 @@ fn large_creepage_saturates_at_mu_n() {
     for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
         for flexibility in [Flexibility::Three, Flexibility::One, Flexibility::Blended] {
             for (xi, eta, phi) in [(0.1, 0.0, 0.0), (0.05, -0.05, 0.0), (0.0, 0.08, 5.0)] {
-                let r = solve(&circle(xi, eta, phi), &opts(50, bound, flexibility));
+                let r = solve(&circle(), &creep(xi, eta, phi), &opts(50, bound, flexibility));
                 let f = r.fx.hypot(r.fy) / (MU * N);
                 println!("{bound:?} {flexibility:?} ({xi}, {eta}, {phi}): |F|/mu N = {f:.6}");
                 assert!(f <= 1.0 + 1e-12, "{f}");
@@ -297,7 +295,7 @@ fn large_spin_creepage_approaches_coulomb_full_sliding() {
     ];
     for ((xi, eta, phi), (fx, fy, mz)) in cases {
         let r = solve(
-            &circle(xi, eta, phi),
+            &circle(), &creep(xi, eta, phi),
             &opts(200, TractionBound::Elliptic, Flexibility::One),
         );
         println!(
@@ -317,12 +315,13 @@ fn large_spin_creepage_approaches_coulomb_full_sliding() {
 /// 41.69 deg instead of 45 deg.
 #[test]
 fn full_sliding_direction_by_flexibility_variant() {
-    let i = circle(0.05, 0.05, 0.0);
+    let (c, w) = (circle(), creep(0.05, 0.05, 0.0));
     let angle = |f: &FastsimResult| f64::atan2(f.fy, f.fx).to_degrees() + 180.0;
-    let r3 = solve(&i, &opts(100, TractionBound::Elliptic, Flexibility::Three));
-    let r1 = solve(&i, &opts(100, TractionBound::Elliptic, Flexibility::One));
+    let r3 = solve(&c, &w, &opts(100, TractionBound::Elliptic, Flexibility::Three));
+    let r1 = solve(&c, &w, &opts(100, TractionBound::Elliptic, Flexibility::One));
     let rb = solve(
-        &i,
+        &c,
+        &w,
         &opts(100, TractionBound::Elliptic, Flexibility::Blended),
     );
     assert_eq!(rb.blend_weight, 1.0);
@@ -344,20 +343,20 @@ fn full_sliding_direction_by_flexibility_variant() {
 fn variants_agree_for_a_single_creepage() {
     let o = |f| opts(40, TractionBound::Elliptic, f);
     for (xi, eta) in [(1e-3, 0.0), (0.0, -2e-3)] {
-        let i = circle(xi, eta, 0.0);
-        let r3 = solve(&i, &o(Flexibility::Three));
-        let r1 = solve(&i, &o(Flexibility::One));
-        let rb = solve(&i, &o(Flexibility::Blended));
+        let (c, w) = (circle(), creep(xi, eta, 0.0));
+        let r3 = solve(&c, &w, &o(Flexibility::Three));
+        let r1 = solve(&c, &w, &o(Flexibility::One));
+        let rb = solve(&c, &w, &o(Flexibility::Blended));
         for r in [r1, rb] {
             assert!((r.fx - r3.fx).abs() <= 1e-9 * r3.fx.abs().max(1.0));
             assert!((r.fy - r3.fy).abs() <= 1e-9 * r3.fy.abs().max(1.0));
         }
     }
     // The blend weight grows with creepage: 0 at zero, 1 at saturation.
-    let w = |xi| solve(&circle(xi, xi, 0.0), &o(Flexibility::Blended)).blend_weight;
+    let w = |xi| solve(&circle(), &creep(xi, xi, 0.0), &o(Flexibility::Blended)).blend_weight;
     assert!(w(1e-5) < 0.01 && w(1e-3) > w(1e-4) && w(0.05) == 1.0);
-    let l = flexibilities_kalker(G, &ContactEllipse::new(0.006, 0.006).unwrap(), &k_circle());
-    let small = solve(&circle(1e-6, 1e-6, 0.0), &o(Flexibility::Blended));
+    let l = flexibilities_kalker(&circle());
+    let small = solve(&circle(), &creep(1e-6, 1e-6, 0.0), &o(Flexibility::Blended));
     assert!(rel(small.flexibilities.longitudinal, l.longitudinal) < 1e-3);
 }
 
@@ -367,12 +366,12 @@ fn pure_longitudinal_gives_zero_lateral_exactly_and_pure_lateral_zero_longitudin
         for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
             let o = opts(37, bound, flexibility);
             for xi in [1e-5, 1e-3, -3e-3, 0.2] {
-                let r = solve(&circle(xi, 0.0, 0.0), &o);
+                let r = solve(&circle(), &creep(xi, 0.0, 0.0), &o);
                 assert_eq!(r.fy, 0.0);
                 // Mz = -sum y p_x cancels between mirrored strips up to
                 // rounding of the summation.
                 assert!(r.mz.abs() <= 1e-12 * r.fx.abs() * 0.006);
-                let r = solve(&circle(0.0, xi, 0.0), &o);
+                let r = solve(&circle(), &creep(0.0, xi, 0.0), &o);
                 assert_eq!(r.fx, 0.0);
             }
         }
@@ -383,8 +382,8 @@ fn pure_longitudinal_gives_zero_lateral_exactly_and_pure_lateral_zero_longitudin
 #[test]
 fn reversed_creepage_reverses_the_forces() {
     let o = three(60);
-    let r = solve(&circle(1e-3, -5e-4, 0.4), &o);
-    let m = solve(&circle(-1e-3, 5e-4, -0.4), &o);
+    let r = solve(&circle(), &creep(1e-3, -5e-4, 0.4), &o);
+    let m = solve(&circle(), &creep(-1e-3, 5e-4, -0.4), &o);
     assert!((r.fx + m.fx).abs() < 1e-9 * r.fx.abs());
     assert!((r.fy + m.fy).abs() < 1e-9 * r.fy.abs());
     assert!((r.mz + m.mz).abs() < 1e-9 * r.mz.abs());
@@ -408,7 +407,7 @@ fn slip_starts_at_trailing_edge_and_grows_forward() {
         let mut first_prev = vec![nx; ny];
         for k in 1..=60 {
             let xi = 1e-4 * k as f64;
-            s.solve(&circle(xi, 0.0, 0.0), &o).unwrap();
+            s.solve(&circle(), &creep(xi, 0.0, 0.0), &o).unwrap();
             let m = s.map();
             for (j, first_prev) in first_prev.iter_mut().enumerate() {
                 let strip = &m.slip[j * nx..(j + 1) * nx];
@@ -444,8 +443,8 @@ fn slip_fraction_monotone_in_xi() {
     let mut last = 0.0;
     for k in 0..=80 {
         let xi = 2.5e-4 * k as f64;
-        let r = s.solve(&circle(xi, 0.0, 0.0), &o).unwrap();
-        let rm = s.solve(&circle(-xi, 0.0, 0.0), &o).unwrap();
+        let r = s.solve(&circle(), &creep(xi, 0.0, 0.0), &o).unwrap();
+        let rm = s.solve(&circle(), &creep(-xi, 0.0, 0.0), &o).unwrap();
         assert_eq!(r.slip_fraction, rm.slip_fraction);
         assert!(
             r.slip_fraction >= last,
@@ -472,7 +471,7 @@ fn friction_power_equals_the_work_of_the_creep_forces() {
     ];
     for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
         for (flexibility, xi, eta, phi) in cases {
-            let r = solve(&circle(xi, eta, phi), &opts(200, bound, flexibility));
+            let r = solve(&circle(), &creep(xi, eta, phi), &opts(200, bound, flexibility));
             let work = -(r.fx * xi + r.fy * eta + r.mz * phi);
             println!(
                 "{bound:?} {flexibility:?} ({xi},{eta},{phi}): W {:.5} work {work:.5}",
@@ -482,21 +481,19 @@ fn friction_power_equals_the_work_of_the_creep_forces() {
         }
     }
     // Full sliding: W/V -> mu N |w| for pure xi.
-    let r = solve(&circle(0.1, 0.0, 0.0), &three(100));
+    let r = solve(&circle(), &creep(0.1, 0.0, 0.0), &three(100));
     assert!(rel(r.friction_power_per_speed, MU * N * 0.1) < 1e-3);
 }
 
 #[test]
 fn curve_equals_separate_solves() {
-    let i = circle(4e-3, 1e-3, 0.2);
+    let (c, unit) = (circle(), creep(4e-3, 1e-3, 0.2));
     let o = three(40);
     let scales: Vec<f64> = (0..25).map(|k| k as f64 / 12.0).collect();
     let mut s = FastsimSolver::new();
-    let curve = fastsim_curve(&mut s, &i, &o, &scales).unwrap();
+    let curve = fastsim_curve(&mut s, &c, &unit, &o, &scales).unwrap();
     for p in &curve {
-        let mut single = i;
-        single.creepage = p.creepage;
-        assert_eq!(solve(&single, &o), p.result);
+        assert_eq!(solve(&c, &p.creepage, &o), p.result);
     }
     // Saturating: |F| grows monotonically towards mu N.
     let f: Vec<f64> = curve
@@ -515,11 +512,11 @@ fn curve_equals_separate_solves() {
 /// 400.
 #[test]
 fn convergence_table_reference_case() {
-    let i = circle(1e-3, 5e-4, 0.3);
+    let (c, w) = (circle(), creep(1e-3, 5e-4, 0.3));
     let mut rows = Vec::new();
     println!("| n | Fx [N] | Fy [N] | Mz [N m] | slip fraction | W/V [N] |");
     for n in [10, 20, 50, 100, 200, 400] {
-        let r = solve(&i, &three(n));
+        let r = solve(&c, &w, &three(n));
         println!(
             "| {n} | {:.1} | {:.1} | {:.3} | {:.4} | {:.3} |",
             r.fx, r.fy, r.mz, r.slip_fraction, r.friction_power_per_speed

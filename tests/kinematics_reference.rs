@@ -13,10 +13,21 @@ use railcontact::creepage::{
     total_creepage, yaw_angle_range_in_curve, Creepage, CurveKinematics, LateralFamily, LeftRight,
     RollingRadii, Seed003CurveInput, WheelSpeedKinematics, WheelsetKinematics,
 };
+use railcontact::contact::Contact;
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::kalker_coefficients_tabulated;
 use railcontact::linear::{creep_force_linear, CreepForces};
+use railcontact::material::Material;
 use railcontact::power::{friction_power, friction_power_dimensionless};
+
+/// The contact a x b, shear modulus g, with Kalker's nu = 1/4 coefficients
+/// of the row `b_over_a` (N = 1e5, mu = 0.3; the linear theory and the
+/// power do not use them).
+fn contact(a: f64, b: f64, g: f64, b_over_a: f64) -> Contact {
+    let m = Material::from_shear(g, 0.25).unwrap();
+    let k = kalker_coefficients_tabulated(b_over_a, 0.25).unwrap();
+    Contact::with_coefficients(m, ContactEllipse::new(a, b).unwrap(), k, 1e5, 0.3).unwrap()
+}
 
 type V3 = [f64; 3];
 
@@ -124,10 +135,9 @@ fn lateral_shift_gives_a_restoring_yaw_moment_klingel() {
     };
     let c = creepage_straight_track(&k).unwrap();
     assert!(c.left.longitudinal < 0.0 && c.right.longitudinal > 0.0);
-    let e = ContactEllipse::new(0.006, 0.005).unwrap();
-    let kc = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
-    let fl = creep_force_linear(8.2e10, &e, &kc, &c.left);
-    let fr = creep_force_linear(8.2e10, &e, &kc, &c.right);
+    let contact = contact(0.006, 0.005, 8.2e10, 1.0);
+    let fl = creep_force_linear(&contact, &c.left);
+    let fr = creep_force_linear(&contact, &c.right);
     assert!(fl.fx > 0.0 && fr.fx < 0.0);
     let yaw_moment = -0.75 * fl.fx + 0.75 * fr.fx;
     assert!(yaw_moment < 0.0);
@@ -407,11 +417,10 @@ fn seed002_normal_force_at_the_coulomb_limit() {
 
 #[test]
 fn constant_coefficients_from_kalker_equal_linear_theory() {
-    let e = ContactEllipse::new(0.007, 0.0042).unwrap();
-    let kc = kalker_coefficients_tabulated(0.6, 0.25).unwrap();
-    let k = ConstantCoefficients::from_kalker(8.0e10, &e, &kc).unwrap();
+    let contact = contact(0.007, 0.0042, 8.0e10, 0.6);
+    let k = ConstantCoefficients::from_kalker(&contact).unwrap();
     let c = Creepage::new(2e-4, -3e-4, 0.4).unwrap();
-    let lin = creep_force_linear(8.0e10, &e, &kc, &c);
+    let lin = creep_force_linear(&contact, &c);
     let cc = creep_force_constant_coefficient(&k, &c, 1e5, 1.0).unwrap();
     assert!(cc.in_adhesion);
     for (a, b) in [
@@ -461,8 +470,8 @@ fn linear_friction_power_is_the_positive_quadratic_form() {
     // c^2 c33 phi^2); the c23 terms cancel. Relative tolerance 1e-12
     // (rounding only).
     let g = 8.2e10;
-    let e = ContactEllipse::new(0.006, 0.0042).unwrap();
-    let kc = kalker_coefficients_tabulated(0.7, 0.25).unwrap();
+    let contact = contact(0.006, 0.0042, g, 0.7);
+    let (e, kc) = (*contact.ellipse(), *contact.kalker());
     let cc = e.c();
     for (xi, eta, phi) in [
         (1e-3, 0.0, 0.0),
@@ -471,8 +480,8 @@ fn linear_friction_power_is_the_positive_quadratic_form() {
         (4e-4, 2e-4, 2.0),
     ] {
         let c = Creepage::new(xi, eta, phi).unwrap();
-        let f = creep_force_linear(g, &e, &kc, &c);
-        let p = friction_power(&f, &c, 30.0, e.area()).unwrap();
+        let f = creep_force_linear(&contact, &c);
+        let p = friction_power(&contact, &f, &c, 30.0);
         let q =
             g * cc * cc * (kc.c11 * xi * xi + kc.c22 * eta * eta + cc * cc * kc.c33 * phi * phi);
         assert!(
@@ -492,13 +501,14 @@ fn saturated_longitudinal_power_is_mu_n_times_slip_speed() {
     let k = ConstantCoefficients::seed004();
     let c = Creepage::new(0.05, 0.0, 0.0).unwrap();
     let r = creep_force_constant_coefficient(&k, &c, 1e5, 0.3).unwrap();
-    let p = friction_power(&r.forces, &c, 20.0, 1e-4).unwrap();
+    let p = friction_power(&contact(0.006, 0.005, 8.2e10, 1.0), &r.forces, &c, 20.0);
     assert!((p.power - 0.3 * 1e5 * 0.05 * 20.0).abs() < 1e-7);
 }
 
 #[test]
 fn friction_power_is_nonnegative_for_opposing_forces() {
     let k = ConstantCoefficients::new(6e6, 7e6, 2e4, 50.0).unwrap();
+    let contact = contact(0.006, 0.005, 8.2e10, 1.0);
     let mut s = 0.37f64;
     for _ in 0..200 {
         // deterministic pseudo-random creepages
@@ -513,10 +523,10 @@ fn friction_power_is_nonnegative_for_opposing_forces() {
         // antisymmetric f23 coupling cancels, and the Coulomb scaling is a
         // positive factor.
         let r = creep_force_constant_coefficient(&k, &c, 1e5, 0.3).unwrap();
-        let p = friction_power(&r.forces, &c, 10.0, 1e-4).unwrap();
+        let p = friction_power(&contact, &r.forces, &c, 10.0);
         assert!(p.power >= 0.0, "{c:?} {p:?}");
     }
-    let p = friction_power(&CreepForces::default(), &Creepage::default(), 10.0, 1e-4).unwrap();
+    let p = friction_power(&contact, &CreepForces::default(), &Creepage::default(), 10.0);
     assert_eq!(p.power, 0.0);
 }
 
@@ -524,7 +534,8 @@ fn friction_power_is_nonnegative_for_opposing_forces() {
 fn seed003_dimensionless_power_relations() {
     // Seed 003 eqs. 12-13 with the seed's example contact a = 3 mm,
     // e_e = b/a = 0.2, v = 36 km/h: P_afs = P_af / (pi e_e).
-    let (paf, pafs) = friction_power_dimensionless(500.0, 0.003, 0.0006, 8e10, 10.0).unwrap();
+    let seed003 = contact(0.003, 0.0006, 8e10, 0.2);
+    let (paf, pafs) = friction_power_dimensionless(&seed003, 500.0, 10.0).unwrap();
     assert!((paf - 500.0 / (0.003f64.powi(2) * 8e10 * 10.0)).abs() < 1e-15);
     assert!((pafs - paf / (std::f64::consts::PI * 0.2)).abs() < 1e-15 * pafs.max(1.0));
 }

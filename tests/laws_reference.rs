@@ -5,34 +5,45 @@
 //! closed-form limits and identities of each law, (3) Kalker's linear
 //! theory (src/linear.rs) for the slope at zero creepage.
 
+use railcontact::case::parse_case;
+use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
 use railcontact::laws::polach::{polach2005_saturation, polach_saturation, spin_factor_km};
-use railcontact::laws::{
-    creep_force_law, Law, LawForces, LawInput, LawParams, Polach2005Params, ALL_LAWS,
-};
+use railcontact::laws::{creep_force_law, Law, LawForces, LawParams, Polach2005Params, ALL_LAWS};
 use railcontact::linear::creep_force_linear;
+use railcontact::material::Material;
 use std::f64::consts::PI;
+
+/// Rolling speed of the reference cases [m/s] (only Polach 2005 uses it).
+const V: f64 = 20.0;
+
+/// A contact with given coefficients (the laws do not use nu).
+fn contact(g: f64, e: ContactEllipse, k: KalkerCoefficients, load: f64, mu: f64) -> Contact {
+    let m = Material::from_shear(g, 0.25).unwrap();
+    Contact::with_coefficients(m, e, k, load, mu).unwrap()
+}
 
 /// The reference contact: G = 8.2e10 Pa, a = 6 mm, b = 4 mm, Kalker's
 /// b/a = 0.7, nu = 0.25 row (c11 = 4.54, c22 = 4.21, c23 = 1.95: used as
 /// given numbers, the ellipse need not be exactly b/a = 0.7 for these
-/// tests), N = 80 kN, mu = 0.35, V = 20 m/s.
-fn input(xi: f64, eta: f64, phi: f64) -> LawInput {
-    LawInput {
-        shear_modulus: 8.2e10,
-        ellipse: ContactEllipse::new(0.006, 0.004).unwrap(),
-        kalker: kalker_coefficients_tabulated(0.7, 0.25).unwrap(),
-        normal_load: 8e4,
-        friction: 0.35,
-        creepage: Creepage::new(xi, eta, phi).unwrap(),
-        speed: 20.0,
-    }
+/// tests), N = 80 kN, mu = 0.35; the speed is V = 20 m/s.
+fn reference_with(g: f64, load: f64, mu: f64) -> Contact {
+    let e = ContactEllipse::new(0.006, 0.004).unwrap();
+    contact(g, e, kalker_coefficients_tabulated(0.7, 0.25).unwrap(), load, mu)
 }
 
-fn force(law: Law, i: &LawInput, p: &LawParams) -> LawForces {
-    creep_force_law(law, i, p).unwrap()
+fn reference() -> Contact {
+    reference_with(8.2e10, 8e4, 0.35)
+}
+
+fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+    Creepage::new(xi, eta, phi).unwrap()
+}
+
+fn force(law: Law, c: &Contact, w: &Creepage, p: &LawParams) -> LawForces {
+    creep_force_law(law, c, w, V, p).unwrap()
 }
 
 fn with_polach(p: Polach2005Params) -> LawParams {
@@ -120,7 +131,7 @@ fn reference_values_match_mpmath_transcription_of_the_papers() {
     for (key, rows) in REFERENCE {
         let (law, params) = law_and_params(key);
         for (xi, eta, phi, fx, fy) in rows {
-            let f = force(law, &input(xi, eta, phi), &params);
+            let f = force(law, &reference(), &creep(xi, eta, phi), &params);
             let scale = fx.hypot(fy).max(1.0);
             assert!(
                 (f.fx - fx).abs() <= 1e-12 * scale && (f.fy - fy).abs() <= 1e-12 * scale,
@@ -143,8 +154,7 @@ fn slope_errors(law: Law, params: &LawParams) -> Vec<(&'static str, f64)> {
         1.0
     };
     let mut out = Vec::new();
-    let g = 8.2e10;
-    let i = input(0.0, 0.0, 0.0);
+    let c = reference();
     for (axis, cr, factor) in [
         ("xi", Creepage::new(1e-8, 0.0, 0.0).unwrap(), reduction),
         ("eta", Creepage::new(0.0, 1e-8, 0.0).unwrap(), reduction),
@@ -153,10 +163,8 @@ fn slope_errors(law: Law, params: &LawParams) -> Vec<(&'static str, f64)> {
         if axis == "phi" && !has_spin(law) {
             continue;
         }
-        let mut i = i;
-        i.creepage = cr;
-        let lin = creep_force_linear(g, &i.ellipse, &i.kalker, &cr);
-        let f = force(law, &i, params);
+        let lin = creep_force_linear(&c, &cr);
+        let f = force(law, &c, &cr, params);
         let (got, want) = if axis == "xi" {
             (f.fx, lin.fx * factor)
         } else {
@@ -199,7 +207,7 @@ fn spin_free_laws_ignore_spin() {
         Law::Tanh,
         Law::Arctan,
     ] {
-        let f = force(law, &input(0.0, 0.0, 500.0), &LawParams::default());
+        let f = force(law, &reference(), &creep(0.0, 0.0, 500.0), &LawParams::default());
         assert_eq!(f, LawForces::default(), "{}", law.name());
     }
 }
@@ -253,7 +261,8 @@ fn random_row(r: &mut Lcg) -> KalkerCoefficients {
 fn resultant_never_exceeds_mu_n_on_a_dense_random_sweep() {
     // 30 000 random cases x 7 laws (+ 2 extra Polach 2005 parameter sets),
     // including the range ends: creepage +-1, spin +-1000 rad/m, friction
-    // down to 1e-9, loads from 1 N, speeds 0..200 m/s. Bound:
+    // down to 1e-4 (the floor of every model), loads from 1 N, speeds
+    // 0..200 m/s. Bound:
     // |F| <= mu N (1 + 1e-12), rounding only.
     let mut r = Lcg(0x5eed_1aa5);
     let sets = [
@@ -264,37 +273,35 @@ fn resultant_never_exceeds_mu_n_on_a_dense_random_sweep() {
     for _ in 0..30_000 {
         let a = 10f64.powf(r.range(-4.0, -1.5));
         let b = (a * 10f64.powf(r.range(-1.2, 1.2))).clamp(1e-6, 1.0);
-        let mut i = LawInput {
-            shear_modulus: 10f64.powf(r.range(9.0, 11.5)),
-            ellipse: ContactEllipse::new(a, b).unwrap(),
-            kalker: random_row(&mut r),
-            normal_load: 10f64.powf(r.range(0.0, 6.5)),
-            friction: if r.next() < 0.05 {
-                1e-9
-            } else {
-                r.range(0.01, 2.0)
-            },
-            creepage: Creepage::default(),
-            speed: if r.next() < 0.2 {
-                0.0
-            } else {
-                r.range(0.0, 200.0)
-            },
+        // Drawn in the order of the former input struct's fields.
+        let g = 10f64.powf(r.range(9.0, 11.5));
+        let k = random_row(&mut r);
+        let load = 10f64.powf(r.range(0.0, 6.5));
+        let mu = if r.next() < 0.05 {
+            1e-4
+        } else {
+            r.range(0.01, 2.0)
         };
-        i.creepage = Creepage::new(
+        let speed = if r.next() < 0.2 {
+            0.0
+        } else {
+            r.range(0.0, 200.0)
+        };
+        let c = contact(g, ContactEllipse::new(a, b).unwrap(), k, load, mu);
+        let w = creep(
             r.creepage(1.0, -8.0),
             r.creepage(1.0, -8.0),
             r.creepage(1000.0, -6.0),
-        )
-        .unwrap();
-        let mu_n = i.friction * i.normal_load;
+        );
+        let mu_n = c.mu_n();
         for law in ALL_LAWS {
             let p = with_polach(sets[(r.next() * 3.0) as usize % 3]);
-            let f = force(law, &i, &p);
-            assert!(f.fx.is_finite() && f.fy.is_finite(), "{} {i:?}", law.name());
+            let f = creep_force_law(law, &c, &w, speed, &p).unwrap();
+            let case = format!("{c:?} {w:?} V = {speed}");
+            assert!(f.fx.is_finite() && f.fy.is_finite(), "{} {case}", law.name());
             assert!(
                 f.magnitude() <= mu_n * (1.0 + 1e-12),
-                "{}: |F| = {} > mu N = {mu_n} for {i:?}",
+                "{}: |F| = {} > mu N = {mu_n} for {case}",
                 law.name(),
                 f.magnitude()
             );
@@ -306,12 +313,12 @@ fn resultant_never_exceeds_mu_n_on_a_dense_random_sweep() {
 fn large_creepage_tends_to_mu_n() {
     // xi = 1: reduced creepage u = G c^2 c11 / (mu N) = 319 for the
     // reference contact. Each law is checked against its own asymptote.
-    let i = input(1.0, 0.0, 0.0);
+    let (contact, w) = (reference(), creep(1.0, 0.0, 0.0));
     let mu_n = 0.35 * 8e4;
     let c = (0.006f64 * 0.004).sqrt();
     let u = 8.2e10 * c * c * 4.54 / mu_n;
     let p = LawParams::default();
-    let ratio = |law| force(law, &i, &p).magnitude() / mu_n;
+    let ratio = |law| force(law, &contact, &w, &p).magnitude() / mu_n;
     // VJ and SHE: exactly mu N for u >= 3.
     assert_eq!(ratio(Law::VermeulenJohnson), 1.0);
     assert_eq!(ratio(Law::ShenHedrickElkins), 1.0);
@@ -323,17 +330,17 @@ fn large_creepage_tends_to_mu_n() {
     // Polach 2000: 1 - (4 / (3 pi)) eps^-3 + ..., eps = (pi/4) u.
     assert!((ratio(Law::Polach2000) - 1.0).abs() < 1e-6);
     // Opposes the creepage.
-    assert!(force(Law::Polach2000, &i, &p).fx < 0.0);
+    assert!(force(Law::Polach2000, &contact, &w, &p).fx < 0.0);
 }
 
 #[test]
 fn polach2005_tends_to_a_mu0_at_large_slip_velocity_and_mu0_at_rest() {
     // V = 200 m/s, xi = 1: w = 200 m/s, exp(-B w) = exp(-120) ~ 0, so
     // mu -> A mu0. Remainder of the saturation: (2/pi)(1/(kS eps) - ...).
-    let mut i = input(1.0, 0.0, 0.0);
-    i.speed = 200.0;
+    let (contact, w) = (reference(), creep(1.0, 0.0, 0.0));
+    let at = |speed, p: &LawParams| creep_force_law(Law::Polach2005, &contact, &w, speed, p);
     for set in [Polach2005Params::DRY, Polach2005Params::WET] {
-        let f = force(Law::Polach2005, &i, &with_polach(set));
+        let f = at(200.0, &with_polach(set)).unwrap();
         let limit = set.a_ratio * 0.35 * 8e4;
         let c = (0.006f64 * 0.004).sqrt();
         let eps = PI / 4.0 * 8.2e10 * c * c * 4.54 / limit;
@@ -345,8 +352,7 @@ fn polach2005_tends_to_a_mu0_at_large_slip_velocity_and_mu0_at_rest() {
         );
     }
     // V = 0: w = 0, mu = mu0, so the large-creepage limit is mu0 N.
-    i.speed = 0.0;
-    let f = force(Law::Polach2005, &i, &LawParams::default());
+    let f = at(0.0, &LawParams::default()).unwrap();
     assert!((f.magnitude() / (0.35 * 8e4) - 1.0).abs() < 1e-2);
     assert!(f.magnitude() <= 0.35 * 8e4);
 }
@@ -363,16 +369,16 @@ fn odd_symmetry_in_each_creepage() {
         let phi = r.creepage(20.0, -4.0);
         for law in ALL_LAWS {
             let p = LawParams::default();
-            let f = force(law, &input(xi, eta, phi), &p);
-            let fx = force(law, &input(-xi, eta, phi), &p);
-            let fyp = force(law, &input(xi, -eta, -phi), &p);
+            let f = force(law, &reference(), &creep(xi, eta, phi), &p);
+            let fx = force(law, &reference(), &creep(-xi, eta, phi), &p);
+            let fyp = force(law, &reference(), &creep(xi, -eta, -phi), &p);
             assert_eq!((fx.fx, fx.fy), (-f.fx, f.fy), "{} xi", law.name());
             assert_eq!((fyp.fx, fyp.fy), (f.fx, -f.fy), "{} eta,phi", law.name());
-            let e = force(law, &input(0.0, eta, 0.0), &p);
-            let em = force(law, &input(0.0, -eta, 0.0), &p);
+            let e = force(law, &reference(), &creep(0.0, eta, 0.0), &p);
+            let em = force(law, &reference(), &creep(0.0, -eta, 0.0), &p);
             assert_eq!(em.fy, -e.fy, "{} eta", law.name());
-            let s = force(law, &input(0.0, 0.0, phi), &p);
-            let sm = force(law, &input(0.0, 0.0, -phi), &p);
+            let s = force(law, &reference(), &creep(0.0, 0.0, phi), &p);
+            let sm = force(law, &reference(), &creep(0.0, 0.0, -phi), &p);
             assert_eq!(sm.fy, -s.fy, "{} phi", law.name());
         }
     }
@@ -382,12 +388,12 @@ fn odd_symmetry_in_each_creepage() {
 fn forces_oppose_the_creepage_with_kalker_signs() {
     for law in ALL_LAWS {
         let p = LawParams::default();
-        let f = force(law, &input(1e-3, 0.0, 0.0), &p);
+        let f = force(law, &reference(), &creep(1e-3, 0.0, 0.0), &p);
         assert!(f.fx < 0.0 && f.fy == 0.0, "{}", law.name());
-        let f = force(law, &input(0.0, 1e-3, 0.0), &p);
+        let f = force(law, &reference(), &creep(0.0, 1e-3, 0.0), &p);
         assert!(f.fy < 0.0 && f.fx == 0.0, "{}", law.name());
         if has_spin(law) {
-            let f = force(law, &input(0.0, 0.0, 1.0), &p);
+            let f = force(law, &reference(), &creep(0.0, 0.0, 1.0), &p);
             assert!(f.fy < 0.0 && f.fx == 0.0, "{} spin", law.name());
         }
     }
@@ -396,21 +402,20 @@ fn forces_oppose_the_creepage_with_kalker_signs() {
 #[test]
 fn zero_creepage_gives_exactly_zero_force_not_nan() {
     for law in ALL_LAWS {
-        let f = force(law, &input(0.0, 0.0, 0.0), &LawParams::default());
+        let f = force(law, &reference(), &creep(0.0, 0.0, 0.0), &LawParams::default());
         assert_eq!(f, LawForces::default(), "{}", law.name());
     }
 }
 
 #[test]
 fn tiny_friction_and_tiny_load_stay_finite_and_bounded() {
-    // The smallest load allowed is 1e-3 N (hertz::check_normal_load).
-    for (mu, n) in [(1e-300, 8e4), (0.3, 1e-3), (1e-300, 1e-3), (2.0, 1e7)] {
+    // The smallest load allowed is 1e-3 N (limits::NORMAL_LOAD), the
+    // smallest friction 1e-4 (limits::FRICTION).
+    for (mu, n) in [(1e-4, 8e4), (0.3, 1e-3), (1e-4, 1e-3), (2.0, 1e7)] {
+        let c = reference_with(8.2e10, n, mu);
         for (xi, eta, phi) in [(1.0, 1.0, 1000.0), (1e-12, 0.0, 0.0), (0.0, 0.0, -1000.0)] {
-            let mut i = input(xi, eta, phi);
-            i.friction = mu;
-            i.normal_load = n;
             for law in ALL_LAWS {
-                let f = force(law, &i, &LawParams::default());
+                let f = force(law, &c, &creep(xi, eta, phi), &LawParams::default());
                 assert!(f.fx.is_finite() && f.fy.is_finite(), "{}", law.name());
                 assert!(f.magnitude() <= mu * n * (1.0 + 1e-12), "{}", law.name());
             }
@@ -420,11 +425,12 @@ fn tiny_friction_and_tiny_load_stay_finite_and_bounded() {
 
 #[test]
 fn zero_c23_means_no_spin_force() {
-    let mut i = input(0.0, 0.0, 10.0);
-    i.kalker.c23 = 0.0;
+    let mut k = kalker_coefficients_tabulated(0.7, 0.25).unwrap();
+    k.c23 = 0.0;
+    let c = contact(8.2e10, ContactEllipse::new(0.006, 0.004).unwrap(), k, 8e4, 0.35);
     for law in ALL_LAWS {
         assert_eq!(
-            force(law, &i, &LawParams::default()),
+            force(law, &c, &creep(0.0, 0.0, 10.0), &LawParams::default()),
             LawForces::default(),
             "{}",
             law.name()
@@ -432,52 +438,62 @@ fn zero_c23_means_no_spin_force() {
     }
 }
 
+/// The field a case with the reference contact and `extra` members
+/// fails on when resolved.
+fn resolve_error(extra: &str) -> String {
+    let json = format!(
+        r#"{{"normal_load": 8e4, "friction": 0.35,
+            "contact": {{"semi_axes": {{"a": 0.006, "b": 0.004}}}}{extra}}}"#
+    );
+    parse_case(&json)
+        .unwrap()
+        .resolve()
+        .unwrap_err()
+        .field()
+        .to_string()
+}
+
+/// The laws take a validated contact and creepage: bad inputs are caught
+/// where those are made (`Creepage::new`, `Contact::new`), and the speed
+/// and the law parameters where a case is resolved.
 #[test]
 fn nan_and_out_of_range_inputs_are_typed_errors() {
-    let p = LawParams::default();
-    let mut i = input(0.0, 0.0, 0.0);
-    i.creepage.longitudinal = f64::NAN;
-    for law in ALL_LAWS {
-        let e = creep_force_law(law, &i, &p).unwrap_err();
-        assert_eq!(e.field(), "creepage.longitudinal");
-    }
-    let mut i = input(0.0, 0.0, 0.0);
-    i.speed = 200.1;
+    let e = Creepage::new(f64::NAN, 0.0, 0.0).unwrap_err();
+    assert_eq!(e.field(), "creepage.longitudinal");
+    assert_eq!(resolve_error(r#", "speed": 200.1"#), "speed");
     assert_eq!(
-        creep_force_law(Law::Polach2005, &i, &p)
-            .unwrap_err()
-            .field(),
-        "speed"
+        resolve_error(r#", "creepage": {"longitudinal": 1.5}"#),
+        "creepage.longitudinal"
     );
     let mut bad = Polach2005Params::DRY;
     bad.k_a = 1.5;
-    let e = creep_force_law(Law::Polach2005, &input(0.0, 0.0, 0.0), &with_polach(bad)).unwrap_err();
-    assert_eq!(e.field(), "polach2005.k_a");
-    let mut i = input(0.0, 0.0, 0.0);
-    i.friction = 0.0;
+    let e = with_polach(bad).validate().unwrap_err();
+    assert_eq!(e.field(), "laws.polach2005.k_a");
     assert_eq!(
-        creep_force_law(Law::Tanh, &i, &p).unwrap_err().field(),
-        "friction"
+        resolve_error(r#", "laws": {"polach2005": {"k_a": 1.5, "k_s": 0.4, "a_ratio": 0.4, "b": 0.6}}"#),
+        "laws.polach2005.k_a"
     );
+    let e = Contact::new(*reference().material(), *reference().ellipse(), 8e4, 0.0);
+    assert_eq!(e.unwrap_err().field(), "friction");
 }
 
 #[test]
 fn shen_hedrick_elkins_without_spin_is_vermeulen_johnson() {
     let p = LawParams::default();
     for (xi, eta) in [(1e-3, 2e-3), (-0.02, 0.0), (0.0, -5e-4)] {
-        let i = input(xi, eta, 0.0);
+        let (c, w) = (reference(), creep(xi, eta, 0.0));
         assert_eq!(
-            force(Law::ShenHedrickElkins, &i, &p),
-            force(Law::VermeulenJohnson, &i, &p)
+            force(Law::ShenHedrickElkins, &c, &w, &p),
+            force(Law::VermeulenJohnson, &c, &w, &p)
         );
     }
 }
 
 #[test]
 fn shen_hedrick_elkins_saturates_both_components_by_the_same_factor() {
-    let i = input(2e-3, 1e-3, 2.0);
-    let f = force(Law::ShenHedrickElkins, &i, &LawParams::default());
-    let lin = creep_force_linear(8.2e10, &i.ellipse, &i.kalker, &i.creepage);
+    let (c, w) = (reference(), creep(2e-3, 1e-3, 2.0));
+    let f = force(Law::ShenHedrickElkins, &c, &w, &LawParams::default());
+    let lin = creep_force_linear(&c, &w);
     assert!((f.fx / lin.fx - f.fy / lin.fy).abs() < 1e-14);
     let u = lin.fx.hypot(lin.fy) / (0.35 * 8e4);
     let cubic = u - u * u / 3.0 + u * u * u / 27.0;
@@ -488,10 +504,10 @@ fn shen_hedrick_elkins_saturates_both_components_by_the_same_factor() {
 fn polach2005_without_reduction_is_polach2000_with_and_without_spin() {
     let none = with_polach(Polach2005Params::NONE);
     for (xi, eta, phi) in [(2e-3, -1e-3, 0.5), (0.3, 0.1, -40.0), (0.0, 4e-4, 0.0)] {
-        let i = input(xi, eta, phi);
+        let (c, w) = (reference(), creep(xi, eta, phi));
         assert_eq!(
-            force(Law::Polach2005, &i, &none),
-            force(Law::Polach2000, &i, &none)
+            force(Law::Polach2005, &c, &w, &none),
+            force(Law::Polach2000, &c, &w, &none)
         );
     }
 }
@@ -510,11 +526,10 @@ fn polach2005_denominator_is_one_plus_ka_eps_squared() {
         b: 0.0,
     });
     for xi in [1e-5, 1e-4, 1e-3, 1e-2, 0.1] {
-        let i = input(xi, 0.0, 0.0);
-        let mut scaled = i;
-        scaled.shear_modulus *= k;
-        let f5 = force(Law::Polach2005, &i, &p).fx;
-        let f0 = force(Law::Polach2000, &scaled, &p).fx;
+        let w = creep(xi, 0.0, 0.0);
+        let scaled = reference_with(8.2e10 * k, 8e4, 0.35);
+        let f5 = force(Law::Polach2005, &reference(), &w, &p).fx;
+        let f0 = force(Law::Polach2000, &scaled, &w, &p).fx;
         assert!((f5 - f0).abs() <= 1e-12 * f0.abs(), "xi = {xi}");
     }
     // At kA eps = 1 the adhesion term is exactly 1/2 (the port's form would
@@ -530,7 +545,7 @@ fn polach2000_splits_along_the_creepage_as_the_paper() {
     // (c11 xi) / (c22 eta).
     let f = force(
         Law::Polach2000,
-        &input(2e-3, 1e-3, 0.0),
+        &reference(), &creep(2e-3, 1e-3, 0.0),
         &LawParams::default(),
     );
     assert!((f.fx / f.fy - 2.0).abs() < 1e-14);
@@ -561,15 +576,13 @@ fn polach2005_parameter_sets_are_the_published_ones() {
 fn polach_spin_only_force_peaks_below_mu_q() {
     // Pure spin: |Fy| = (9/16) mu Q [1 + 6.3(1 - e^(-a/b))] |K_M|, at most
     // (9/16)(sqrt(3)/8) mu Q times the shape factor; checked on a sweep.
-    let i0 = input(0.0, 0.0, 0.0);
+    let c = reference();
     let shape = 1.0 + 6.3 * (1.0 - (-0.006f64 / 0.004).exp());
     let peak = 9.0 / 16.0 * 3f64.sqrt() / 8.0 * shape;
     let mut max: f64 = 0.0;
     for k in 0..4000 {
         let phi = 10f64.powf(-3.0 + 6.0 * k as f64 / 4000.0);
-        let mut i = i0;
-        i.creepage = Creepage::new(0.0, 0.0, phi).unwrap();
-        let f = force(Law::Polach2000, &i, &LawParams::default());
+        let f = force(Law::Polach2000, &c, &creep(0.0, 0.0, phi), &LawParams::default());
         max = max.max(f.fy.abs() / (0.35 * 8e4));
     }
     assert!(
@@ -587,7 +600,7 @@ fn polach_guard_caps_additive_spin_force_at_mu_q() {
     let mu_q = 0.35 * 8e4;
     let f = force(
         Law::Polach2000,
-        &input(0.0, -3e-3, -1.0),
+        &reference(), &creep(0.0, -3e-3, -1.0),
         &LawParams::default(),
     );
     assert_eq!(f.fx, 0.0);

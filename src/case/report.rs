@@ -365,8 +365,8 @@ impl Problem {
         });
         let constant_coefficient = match self.constant_coefficient() {
             Some(cc) => Some(
-                creep_force_constant_coefficient(cc, creepage, n, contact.friction())
-                    .map_err(|e| e.within("constant_coefficient"))?,
+                // Errors name their case path (`constant_coefficient.f11`, ...).
+                creep_force_constant_coefficient(cc, creepage, n, contact.friction())?,
             ),
             None => None,
         };

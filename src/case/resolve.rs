@@ -166,18 +166,14 @@ impl KinematicsInput {
     /// case's contact (c = sqrt(a b) \[m\]).
     ///
     /// # Errors
-    /// A field error under `kinematics.<variant>.`.
+    /// A field error under `kinematics.<variant>.` (the kinematics
+    /// functions name the case's paths themselves, see [`limits`]).
     pub fn creepages(&self, c: f64) -> Result<WheelsetCreepages, InputError> {
-        let (result, prefix) = match self {
-            KinematicsInput::StraightTrack(k) => {
-                (creepage_straight_track(k), "kinematics.straight_track")
-            }
-            KinematicsInput::Curve(k) => (creepage_in_curve(k), "kinematics.curve"),
-            KinematicsInput::WheelSpeeds(k) => {
-                (creepage_from_wheel_speeds(k), "kinematics.wheel_speeds")
-            }
-        };
-        let mut creepages = result.map_err(|e| e.within(prefix))?;
+        let mut creepages = match self {
+            KinematicsInput::StraightTrack(k) => creepage_straight_track(k),
+            KinematicsInput::Curve(k) => creepage_in_curve(k),
+            KinematicsInput::WheelSpeeds(k) => creepage_from_wheel_speeds(k),
+        }?;
         if creepages.dimensionless_spin.is_none() {
             creepages.dimensionless_spin = Some(LeftRight {
                 left: dimensionless_spin(creepages.left.spin, c),
@@ -233,7 +229,7 @@ impl Case {
             .transpose()?;
         let constant_coefficient = self
             .constant_coefficient
-            .map(|cc| cc.validated().map_err(|e| e.within("constant_coefficient")))
+            .map(ConstantCoefficients::validated)
             .transpose()?;
         Ok(Problem {
             contact,

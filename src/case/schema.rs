@@ -232,11 +232,18 @@ pub enum KinematicsInput {
 pub fn parse_case(json: &str) -> Result<Case, InputError> {
     let de = &mut serde_json::Deserializer::from_str(json);
     serde_path_to_error::deserialize(de).map_err(|e| {
+        // serde_path_to_error writes `.` for the top level and `?` for a
+        // segment it could not name (a text cut off where a key belongs):
+        // the error is then one of the enclosing object, or of the case.
         let path = e.path().to_string();
-        let field = if path.is_empty() || path == "." {
+        let mut segments: Vec<&str> = path.split('.').collect();
+        while segments.last().is_some_and(|s| s.is_empty() || *s == "?") {
+            segments.pop();
+        }
+        let field = if segments.is_empty() || segments.contains(&"?") {
             "case".to_string()
         } else {
-            path
+            segments.join(".")
         };
         InputError::Invalid {
             field: field.into(),

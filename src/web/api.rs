@@ -1,0 +1,160 @@
+//! The JS API for documentation pages: JSON text in, JSON (or CSV, SVG)
+//! text out, exactly what the CLI prints for the same case. Import the
+//! module, call `init()`, then these functions; bad input throws a
+//! `RailcontactError` (`field`, `value`, `allowed`, `message`).
+
+use super::js_error;
+use crate::case::{normalise_json, parse_case, report_json, Case, Problem};
+use crate::error::InputError;
+use crate::exact::ExactSolver;
+use crate::fastsim::FastsimSolver;
+use crate::map::ElementMap;
+use crate::plot::ellipse::Palette;
+use crate::plot::slipmap::draw_slip_map;
+use crate::sweep::{curves, SweepSpec};
+use plotters::prelude::*;
+use wasm_bindgen::prelude::*;
+
+fn problem(case_json: &str) -> Result<(Case, Problem), JsValue> {
+    let case = parse_case(case_json).map_err(|e| js_error(&e))?;
+    let p = case.resolve().map_err(|e| js_error(&e))?;
+    Ok((case, p))
+}
+
+fn sweep_spec(sweep_json: &str) -> Result<SweepSpec, JsValue> {
+    let de = &mut serde_json::Deserializer::from_str(sweep_json);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path.is_empty() || path == "." || path == "?" {
+            "sweep".to_string()
+        } else {
+            format!("sweep.{path}")
+        };
+        js_error(&InputError::Invalid {
+            field: field.into(),
+            message: e.into_inner().to_string().into(),
+        })
+    })
+}
+
+/// Evaluates a case (JSON text in the CLI's schema, SI units) and returns
+/// the report as JSON text: the same text as `railcontact eval`.
+///
+/// ```js
+/// import init, { evaluate } from "./pkg/railcontact.js";
+/// await init();
+/// const report = JSON.parse(evaluate('{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}, "creepage": {"longitudinal": 0.001}}'));
+/// console.log(report.linear.fx); // N, on the wheel
+/// ```
+///
+/// @throws {RailcontactError} on bad input, naming the field.
+#[wasm_bindgen(js_name = evaluate)]
+pub fn evaluate(case_json: &str) -> Result<String, JsValue> {
+    let (_, p) = problem(case_json)?;
+    let report = p.evaluate().map_err(|e| js_error(&e))?;
+    Ok(report_json(&report))
+}
+
+/// The case with every default filled in, as JSON text (what the page
+/// exports; it evaluates to the same report).
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = normaliseCase)]
+pub fn normalise_case(case_json: &str) -> Result<String, JsValue> {
+    normalise_json(case_json).map_err(|e| js_error(&e))
+}
+
+/// Saturation curves of every model (linear theory, every law, FASTSIM)
+/// for a case, along the sweep `{"direction": "longitudinal" | "lateral" |
+/// "spin" | "combined", "from", "to", "points"}` (JSON text, SI units), as
+/// JSON text `{direction, x, series: [{name, label, values}]}`; values are
+/// F/(mu N) as in `railcontact sweep`.
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = sweepCurves)]
+pub fn sweep_curves(case_json: &str, sweep_json: &str) -> Result<String, JsValue> {
+    let (_, p) = problem(case_json)?;
+    let spec = sweep_spec(sweep_json)?;
+    let c = curves(&p, &spec, &mut FastsimSolver::new()).map_err(|e| js_error(&e))?;
+    serde_json::to_string(&c).map_err(super::other_error)
+}
+
+/// As `sweepCurves`, as the CSV text of `railcontact sweep`.
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = sweepCsv)]
+pub fn sweep_csv(case_json: &str, sweep_json: &str) -> Result<String, JsValue> {
+    let (_, p) = problem(case_json)?;
+    let spec = sweep_spec(sweep_json)?;
+    let c = curves(&p, &spec, &mut FastsimSolver::new()).map_err(|e| js_error(&e))?;
+    Ok(c.to_csv())
+}
+
+fn element_map(case_json: &str, model: &str) -> Result<ElementMap, JsValue> {
+    let (_, p) = problem(case_json)?;
+    match model {
+        "fastsim" => {
+            let mut s = FastsimSolver::new();
+            s.solve(p.contact(), p.creepage(), p.fastsim())
+                .map_err(|e| js_error(&e))?;
+            Ok(s.map().clone())
+        }
+        "exact" => {
+            let mut s = ExactSolver::new();
+            s.solve(p.contact(), p.creepage(), &p.exact_or_default())
+                .map_err(|e| js_error(&e))?;
+            Ok(s.map().clone())
+        }
+        other => Err(js_error(&InputError::Invalid {
+            field: "model".into(),
+            message: format!(
+                "\"{}\" is not one of fastsim, exact",
+                other.chars().take(24).collect::<String>()
+            )
+            .into(),
+        })),
+    }
+}
+
+/// The element map of `model` (`"fastsim"` on the case's grid, or
+/// `"exact"` on the case's `exact` grid, default n = 40) as JSON text
+/// `{model, nx, ny, a, b, friction, peak_pressure, slip_fraction, x, y,
+/// dx, dy, pressure, px, py, slip, sx, sy}` (SI units, one array entry per
+/// element).
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = elementMap)]
+pub fn element_map_json(case_json: &str, model: &str) -> Result<String, JsValue> {
+    let m = element_map(case_json, model)?;
+    serde_json::to_string(&m).map_err(super::other_error)
+}
+
+/// The element map as the CSV text of `railcontact map`.
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = elementMapCsv)]
+pub fn element_map_csv(case_json: &str, model: &str) -> Result<String, JsValue> {
+    Ok(element_map(case_json, model)?.to_csv())
+}
+
+/// The element map as the SVG picture of `railcontact map --format svg`.
+///
+/// @throws {RailcontactError} on bad input.
+#[wasm_bindgen(js_name = elementMapSvg)]
+pub fn element_map_svg(case_json: &str, model: &str) -> Result<String, JsValue> {
+    let m = element_map(case_json, model)?;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (720, 540)).into_drawing_area();
+        draw_slip_map(&root, &m, &Palette::LIGHT).map_err(super::other_error)?;
+        root.present().map_err(super::other_error)?;
+    }
+    Ok(svg)
+}
+
+/// Every input quantity of the case with its field path, range, default
+/// and unit, as JSON text (the core's table of limits).
+#[wasm_bindgen(js_name = limits)]
+pub fn limits_json() -> String {
+    serde_json::to_string(crate::limits::ALL).unwrap_or_else(|_| "[]".into())
+}

@@ -1,0 +1,626 @@
+//! The page's calculator. The page keeps its case as the CLI's JSON (SI,
+//! normalised by the core); every input edit goes through
+//! [`Calculator::set_input`] (the one parser of number boxes, sliders and
+//! URL keys); each valid change calls [`Calculator::update`] once, then
+//! the drawing methods paint what it computed and [`Calculator::view`]
+//! gives every number already formatted. The page computes nothing.
+
+use super::{canvas_area, from_js, js_error, other_error, palette, to_js};
+use crate::case::{parse_case, ExactReport, Problem, Report};
+use crate::error::InputError;
+use crate::fastsim::FastsimSolver;
+use crate::map::ElementMap;
+use crate::model::MODELS;
+use crate::page;
+use crate::plot::curves::{draw_saturation_curves, series_colour, CurveStyle};
+use crate::plot::ellipse::{draw_contact_ellipse, Palette};
+use crate::plot::slipmap::draw_slip_map;
+use crate::plot::ChartFrame;
+use crate::sweep::{curve_value, curves, Curves, SweepDirection, SweepSpec};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Serialize;
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// What the last successful `update` computed.
+struct State {
+    problem: Problem,
+    report: Report,
+    curves: Curves,
+    /// Display factor (SI per display unit) and label of the sweep axis.
+    factor: f64,
+    label: &'static str,
+    unit: &'static str,
+    /// (model, x [SI of the sweep], F/(mu N)) of the case itself.
+    operating: Vec<(String, f64, f64)>,
+}
+
+/// A model as the page lists it.
+#[derive(Serialize)]
+struct ModelEntry {
+    key: &'static str,
+    label: &'static str,
+    source: &'static str,
+    /// `#rrggbb`, or `currentColor` for the foreground colour.
+    colour: String,
+}
+
+/// The read-out of the curves under the pointer.
+#[derive(Serialize)]
+struct CurvesHover {
+    /// The crosshair, in backing pixels.
+    px: f64,
+    py: f64,
+    left: f64,
+    right: f64,
+    top: f64,
+    bottom: f64,
+    /// One dot per visible curve: its pixel row and colour.
+    dots: Vec<Dot>,
+    /// The read-out text.
+    text: String,
+}
+
+#[derive(Serialize)]
+struct Dot {
+    y: f64,
+    colour: String,
+}
+
+/// The page's calculator: the FASTSIM workspaces, the last result and the
+/// exact theory's map and curve handed over from the worker.
+#[wasm_bindgen]
+pub struct Calculator {
+    map_solver: FastsimSolver,
+    curve_solver: FastsimSolver,
+    state: Option<State>,
+    exact_map: Option<ElementMap>,
+    exact_result: Option<ExactReport>,
+    exact_curve: Vec<(f64, f64)>,
+    curves_frame: Option<ChartFrame>,
+    map_frame: Option<ChartFrame>,
+    exact_frame: Option<ChartFrame>,
+}
+
+impl Default for Calculator {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+fn case_of(case: &JsValue) -> Result<Value, JsValue> {
+    from_js(case, "case")
+}
+
+fn err(e: InputError) -> JsValue {
+    js_error(&e)
+}
+
+fn colour_of(key: &str) -> String {
+    match MODELS.iter().find(|m| m.key == key).and_then(|m| m.colour) {
+        Some(c) => c.hex(),
+        None => "currentColor".into(),
+    }
+}
+
+#[wasm_bindgen]
+impl Calculator {
+    /// An empty calculator.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Calculator {
+        Calculator {
+            map_solver: FastsimSolver::new(),
+            curve_solver: FastsimSolver::new(),
+            state: None,
+            exact_map: None,
+            exact_result: None,
+            exact_curve: Vec::new(),
+            curves_frame: None,
+            map_frame: None,
+            exact_frame: None,
+        }
+    }
+
+    // ---- what the page is made of ----
+
+    /// The inputs: `[{key, field, group, when, label, unit, slider_min,
+    /// slider_max, slider_step, log, allowed, nullable, integer}]`.
+    pub fn inputs(&self) -> Result<JsValue, JsValue> {
+        to_js(&page::inputs())
+    }
+
+    /// The models in display order: `[{key, label, source, colour}]`.
+    pub fn models(&self) -> Result<JsValue, JsValue> {
+        let list: Vec<ModelEntry> = MODELS
+            .iter()
+            .map(|m| ModelEntry {
+                key: m.key,
+                label: m.label,
+                source: m.source,
+                colour: colour_of(m.key),
+            })
+            .collect();
+        to_js(&list)
+    }
+
+    /// The presets: `[{name, note, sweep}]`.
+    pub fn presets(&self) -> Result<JsValue, JsValue> {
+        let list: Vec<&page::Preset> = page::PRESETS.iter().map(|(p, _)| p).collect();
+        to_js(&list)
+    }
+
+    /// Preset `i`'s case (normalised).
+    #[wasm_bindgen(js_name = presetCase)]
+    pub fn preset_case(&self, i: usize) -> Result<JsValue, JsValue> {
+        let c = page::preset_case(i).ok_or_else(|| other_error("no such preset"))?;
+        to_js(&c)
+    }
+
+    /// The sweep axes: `[{direction, unit, label, default_max, max}]`.
+    #[wasm_bindgen(js_name = sweepAxes)]
+    pub fn sweep_axes(&self) -> Result<JsValue, JsValue> {
+        let list: Vec<&page::SweepAxis> = page::SWEEP_AXES.iter().map(|(a, _)| a).collect();
+        to_js(&list)
+    }
+
+    /// Points of the exact theory's curve.
+    #[wasm_bindgen(js_name = exactCurvePoints)]
+    pub fn exact_curve_points(&self) -> usize {
+        page::EXACT_CURVE_POINTS
+    }
+
+    // ---- reading and writing the case ----
+
+    /// The text of `field`'s input for `case` (display units), or
+    /// undefined when the case does not give that field.
+    #[wasm_bindgen(js_name = displayText)]
+    pub fn display_text(&self, case: JsValue, field: &str) -> Result<Option<String>, JsValue> {
+        Ok(page::display_text(&case_of(&case)?, field))
+    }
+
+    /// `case` with `field` set from the input text (display units).
+    ///
+    /// Throws a `RailcontactError` naming the field on text that is not a
+    /// number or out of range; the case passed in is not changed.
+    #[wasm_bindgen(js_name = setInput)]
+    pub fn set_input(&self, case: JsValue, field: &str, text: &str) -> Result<JsValue, JsValue> {
+        let mut c = case_of(&case)?;
+        page::set_input(&mut c, field, text).map_err(err)?;
+        to_js(&c)
+    }
+
+    /// The input text of a slider position (display units; log10 for a
+    /// log slider).
+    #[wasm_bindgen(js_name = sliderText)]
+    pub fn slider_text(&self, field: &str, position: f64) -> Option<String> {
+        page::slider_text(field, position)
+    }
+
+    /// The slider position of an input text (undefined when not a number).
+    #[wasm_bindgen(js_name = sliderPosition)]
+    pub fn slider_position(&self, field: &str, text: &str) -> Option<f64> {
+        page::slider_position(field, text)
+    }
+
+    /// `case` with a choice set (`kalker.method`, `fastsim.bound`,
+    /// `fastsim.flexibility`, `exact.scheme`).
+    #[wasm_bindgen(js_name = setChoice)]
+    pub fn set_choice(&self, case: JsValue, field: &str, value: &str) -> Result<JsValue, JsValue> {
+        let mut c = case_of(&case)?;
+        page::set_choice(&mut c, field, value).map_err(err)?;
+        to_js(&c)
+    }
+
+    /// A choice's value in `case`.
+    pub fn choice(&self, case: JsValue, field: &str) -> Result<Option<String>, JsValue> {
+        Ok(page::choice(&case_of(&case)?, field))
+    }
+
+    /// How the case gives its contact.
+    #[wasm_bindgen(js_name = contactMode)]
+    pub fn contact_mode(&self, case: JsValue) -> Result<Option<String>, JsValue> {
+        Ok(page::contact_mode(&case_of(&case)?))
+    }
+
+    /// `case` with the contact given another way (keeping the ellipse
+    /// where it can).
+    #[wasm_bindgen(js_name = setContactMode)]
+    pub fn set_contact_mode(&self, case: JsValue, mode: &str) -> Result<JsValue, JsValue> {
+        let mut c = case_of(&case)?;
+        page::set_contact_mode(&mut c, mode).map_err(err)?;
+        to_js(&c)
+    }
+
+    /// `youngs` or `shear`.
+    #[wasm_bindgen(js_name = modulusKind)]
+    pub fn modulus_kind(&self, case: JsValue) -> Result<String, JsValue> {
+        Ok(page::modulus_kind(&case_of(&case)?).into())
+    }
+
+    /// `case` with the modulus given as `youngs` or `shear`.
+    #[wasm_bindgen(js_name = setModulusKind)]
+    pub fn set_modulus_kind(&self, case: JsValue, kind: &str) -> Result<JsValue, JsValue> {
+        let mut c = case_of(&case)?;
+        page::set_modulus_kind(&mut c, kind).map_err(err)?;
+        to_js(&c)
+    }
+
+    /// `case` with the exact theory switched on (its section with the
+    /// defaults) or off.
+    #[wasm_bindgen(js_name = setExact)]
+    pub fn set_exact(&self, case: JsValue, on: bool) -> Result<JsValue, JsValue> {
+        let mut c = case_of(&case)?;
+        page::set_exact(&mut c, on);
+        to_js(&c)
+    }
+
+    /// Reads a case file (JSON text) exactly as `railcontact eval` does:
+    /// `{case, kept}` with the normalised case and the lines on what it
+    /// holds that the page has no input for (kept and used).
+    ///
+    /// Throws a `RailcontactError` for a file the CLI rejects.
+    #[wasm_bindgen(js_name = importCase)]
+    pub fn import_case(&self, text: &str) -> Result<JsValue, JsValue> {
+        let parsed = parse_case(text).map_err(err)?;
+        parsed.resolve().map_err(err)?;
+        let case = serde_json::to_value(&parsed).map_err(other_error)?;
+        #[derive(Serialize)]
+        struct Imported {
+            case: Value,
+            kept: Vec<String>,
+        }
+        let kept = page::kept_sections(&case);
+        to_js(&Imported { case, kept })
+    }
+
+    /// The case as the JSON text the page exports (normalised; `railcontact
+    /// eval` gives the same report for it).
+    #[wasm_bindgen(js_name = exportCase)]
+    pub fn export_case(&self, case: JsValue) -> Result<String, JsValue> {
+        let c = page::normalise(&case_of(&case)?).map_err(err)?;
+        serde_json::to_string_pretty(&c).map_err(other_error)
+    }
+
+    /// What `case` holds that the page has no input for.
+    #[wasm_bindgen(js_name = keptSections)]
+    pub fn kept_sections(&self, case: JsValue) -> Result<JsValue, JsValue> {
+        to_js(&page::kept_sections(&case_of(&case)?))
+    }
+
+    /// The sweep of the curves panel (`direction`, the upper end as typed
+    /// in display units), as the core's sweep spec in SI.
+    #[wasm_bindgen(js_name = sweepSpec)]
+    pub fn sweep_spec(&self, direction: &str, max: &str) -> Result<JsValue, JsValue> {
+        to_js(&page::sweep_spec(direction, max, page::CURVE_POINTS).map_err(err)?)
+    }
+
+    // ---- computing ----
+
+    /// Validates `case` once and computes the report, the saturation
+    /// curves of `sweep` and the FASTSIM map; returns the report. On error
+    /// nothing is kept: the last good result stays drawable.
+    pub fn update(&mut self, case: JsValue, sweep: JsValue) -> Result<JsValue, JsValue> {
+        let c = case_of(&case)?;
+        let spec: SweepSpec = serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
+            err(InputError::Invalid {
+                field: "sweep".into(),
+                message: e.to_string().into(),
+            })
+        })?;
+        let text = serde_json::to_string(&c).map_err(other_error)?;
+        let problem = parse_case(&text).and_then(|c| c.resolve()).map_err(err)?;
+        let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
+        let report = problem
+            .evaluate_with(&mut self.map_solver)
+            .map_err(err)?;
+        let direction = serde_json::to_value(spec.direction)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        let (axis, factor) = page::sweep_axis(&direction).ok_or_else(|| other_error("axis"))?;
+        let x = match spec.direction {
+            SweepDirection::Longitudinal => problem.creepage().longitudinal,
+            SweepDirection::Lateral => problem.creepage().lateral,
+            SweepDirection::Spin => problem.creepage().spin,
+            SweepDirection::Combined => 1.0,
+        };
+        let mu_n = report.coulomb_limit;
+        let at = |fx: f64, fy: f64| curve_value(spec.direction, fx, fy, x, mu_n);
+        let mut operating = vec![
+            ("linear".to_string(), x, at(report.linear.fx, report.linear.fy)),
+            (
+                "fastsim".to_string(),
+                x,
+                at(report.fastsim.fx, report.fastsim.fy),
+            ),
+        ];
+        for (name, l) in &report.laws {
+            operating.push((name.clone(), x, at(l.fx, l.fy)));
+        }
+        let js = to_js(&report)?;
+        self.state = Some(State {
+            problem,
+            report,
+            curves,
+            factor,
+            label: axis.label,
+            unit: axis.unit,
+            operating,
+        });
+        Ok(js)
+    }
+
+    fn state(&self) -> Result<&State, JsValue> {
+        self.state
+            .as_ref()
+            .ok_or_else(|| other_error("no case evaluated yet"))
+    }
+
+    /// Every number of the last update, formatted: `{cells: [[id, text]],
+    /// kalker: [row], forces: [row], equations: [[equation, source]]}`,
+    /// with the exact theory's row once its result arrived.
+    pub fn view(&self) -> Result<JsValue, JsValue> {
+        let s = self.state()?;
+        to_js(&page::view(&s.report, self.exact_result.as_ref()))
+    }
+
+    // ---- drawing ----
+
+    /// Draws the contact ellipse to scale; `dpr` is the backing-store
+    /// pixels per CSS pixel.
+    #[wasm_bindgen(js_name = drawEllipse)]
+    pub fn draw_ellipse(&self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+        let s = self.state()?;
+        let root = canvas_area(canvas)?;
+        draw_contact_ellipse(&root, s.problem.contact().ellipse(), &palette(dark, dpr))
+            .map_err(other_error)?;
+        root.present().map_err(other_error)
+    }
+
+    fn draw_curves_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        hidden: &[String],
+        pal: Palette,
+    ) -> Result<ChartFrame, JsValue> {
+        let s = self.state()?;
+        let visible = |name: &str| !hidden.iter().any(|h| h == name);
+        let style = CurveStyle {
+            x_factor: 1.0 / s.factor,
+            x_label: s.label,
+            visible: &visible,
+            operating: &s.operating,
+            palette: pal,
+            exact: &self.exact_curve,
+        };
+        let frame = draw_saturation_curves(root, &s.curves, &style).map_err(other_error)?;
+        root.present().map_err(other_error)?;
+        Ok(frame)
+    }
+
+    /// Draws the saturation curves (models named in `hidden` left out).
+    #[wasm_bindgen(js_name = drawCurves)]
+    pub fn draw_curves(
+        &mut self,
+        canvas: HtmlCanvasElement,
+        hidden: Vec<String>,
+        dark: bool,
+        dpr: f64,
+    ) -> Result<(), JsValue> {
+        let root = canvas_area(canvas)?;
+        let frame = self.draw_curves_on(&root, &hidden, palette(dark, dpr))?;
+        self.curves_frame = Some(frame);
+        Ok(())
+    }
+
+    /// The curves as SVG text (light colours), as drawn by `drawCurves`.
+    #[wasm_bindgen(js_name = curvesSvg)]
+    pub fn curves_svg(&self, hidden: Vec<String>) -> Result<String, JsValue> {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (960, 540)).into_drawing_area();
+            self.draw_curves_on(&root, &hidden, Palette::LIGHT)?;
+        }
+        Ok(svg)
+    }
+
+    /// The visible curves as CSV (one column per model shown).
+    #[wasm_bindgen(js_name = curvesCsv)]
+    pub fn curves_csv(&self, hidden: Vec<String>) -> Result<String, JsValue> {
+        let s = self.state()?;
+        let mut c = s.curves.clone();
+        c.series.retain(|x| !hidden.iter().any(|h| h == &x.name));
+        Ok(c.to_csv())
+    }
+
+    /// The crosshair and read-out at the backing pixel (px, py) of the
+    /// curves canvas, or null outside the plot area.
+    #[wasm_bindgen(js_name = curvesHover)]
+    pub fn curves_hover(&self, px: f64, py: f64, hidden: Vec<String>) -> Result<JsValue, JsValue> {
+        let s = self.state()?;
+        let Some(f) = self.curves_frame else {
+            return Ok(JsValue::NULL);
+        };
+        let Some((x, y)) = f.data_at(px, py) else {
+            return Ok(JsValue::NULL);
+        };
+        let t = x * s.factor;
+        let c = &s.curves;
+        let n = c.x.len();
+        let (x0, x1) = (c.x[0], c.x[n - 1]);
+        let pos = if x1 > x0 {
+            ((t - x0) / (x1 - x0) * (n - 1) as f64).clamp(0.0, (n - 1) as f64)
+        } else {
+            0.0
+        };
+        let i = (pos.floor() as usize).min(n - 2);
+        let w = pos - i as f64;
+        let mut dots = Vec::new();
+        let mut parts = Vec::new();
+        for series in c.series.iter().filter(|x| !hidden.iter().any(|h| h == &x.name)) {
+            let v = series.values[i] * (1.0 - w) + series.values[i + 1] * w;
+            let row = f.y_pixel(v);
+            if row >= f.top as f64 && row <= f.bottom as f64 {
+                let c = series_colour(&series.name);
+                dots.push(Dot {
+                    y: row,
+                    colour: format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2),
+                });
+            }
+            parts.push(format!("{} {}", series.label, page::fmt(v, 3)));
+        }
+        let name = s.label.split(" [").next().unwrap_or(s.label);
+        let text = format!(
+            "{name} = {} {}, pointer F/μN = {} · {}",
+            page::fmt(x, 3),
+            s.unit,
+            page::fmt(y, 3),
+            parts.join(" · ")
+        );
+        to_js(&CurvesHover {
+            px,
+            py,
+            left: f.left as f64,
+            right: f.right as f64,
+            top: f.top as f64,
+            bottom: f.bottom as f64,
+            dots,
+            text,
+        })
+    }
+
+    /// Draws the FASTSIM map.
+    #[wasm_bindgen(js_name = drawMap)]
+    pub fn draw_map(&mut self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+        self.state()?;
+        let root = canvas_area(canvas)?;
+        let frame =
+            draw_slip_map(&root, self.map_solver.map(), &palette(dark, dpr)).map_err(other_error)?;
+        root.present().map_err(other_error)?;
+        self.map_frame = Some(frame);
+        Ok(())
+    }
+
+    fn map_of(&self, model: &str) -> Result<&ElementMap, JsValue> {
+        match model {
+            "exact" => self
+                .exact_map
+                .as_ref()
+                .ok_or_else(|| other_error("no exact map yet")),
+            _ => {
+                self.state()?;
+                Ok(self.map_solver.map())
+            }
+        }
+    }
+
+    /// The map of `model` (`fastsim` or `exact`) as SVG text.
+    #[wasm_bindgen(js_name = mapSvg)]
+    pub fn map_svg(&self, model: &str) -> Result<String, JsValue> {
+        let m = self.map_of(model)?;
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (960, 640)).into_drawing_area();
+            draw_slip_map(&root, m, &Palette::LIGHT).map_err(other_error)?;
+            root.present().map_err(other_error)?;
+        }
+        Ok(svg)
+    }
+
+    /// The map of `model` as CSV (one line per element).
+    #[wasm_bindgen(js_name = mapCsv)]
+    pub fn map_csv(&self, model: &str) -> Result<String, JsValue> {
+        Ok(self.map_of(model)?.to_csv())
+    }
+
+    /// The read-out at the backing pixel (px, py) of the map of `model`:
+    /// the element's text, the point's outside the contact, or null
+    /// outside the plot area.
+    #[wasm_bindgen(js_name = mapHover)]
+    pub fn map_hover(&self, model: &str, px: f64, py: f64) -> Result<Option<String>, JsValue> {
+        let frame = if model == "exact" {
+            self.exact_frame
+        } else {
+            self.map_frame
+        };
+        let (Some(f), Ok(m)) = (frame, self.map_of(model)) else {
+            return Ok(None);
+        };
+        let Some((x_mm, y_mm)) = f.data_at(px, py) else {
+            return Ok(None);
+        };
+        let (x, y) = (x_mm * 1e-3, y_mm * 1e-3);
+        Ok(Some(match m.element_at(x, y).and_then(|k| m.element(k)) {
+            Some(e) => page::element_text(&e),
+            None => page::outside_text(x, y),
+        }))
+    }
+
+    // ---- the exact theory, handed over from the worker ----
+
+    /// Forgets the exact theory's map, result and curve (a new case is on
+    /// its way).
+    #[wasm_bindgen(js_name = clearExact)]
+    pub fn clear_exact(&mut self) {
+        self.exact_map = None;
+        self.exact_result = None;
+        self.exact_curve.clear();
+        self.exact_frame = None;
+    }
+
+    /// Takes the `{result, map}` a worker's `ExactWorker.solveMap`
+    /// returned.
+    #[wasm_bindgen(js_name = setExactSolution)]
+    pub fn set_exact_solution(&mut self, solution: JsValue) -> Result<(), JsValue> {
+        let v = from_js(&solution, "exact")?;
+        let bad = |what: &str| other_error(format!("exact solution: malformed {what}"));
+        let map: ElementMap =
+            serde_json::from_value(v["map"].clone()).map_err(|_| bad("map"))?;
+        let result: ExactReport =
+            serde_json::from_value(v["result"].clone()).map_err(|_| bad("result"))?;
+        if !map.is_consistent() {
+            return Err(bad("map"));
+        }
+        self.exact_map = Some(map);
+        self.exact_result = Some(result);
+        Ok(())
+    }
+
+    /// Adds one point (x in the sweep's SI unit, F/(mu N)) of the exact
+    /// theory's curve.
+    #[wasm_bindgen(js_name = pushExactPoint)]
+    pub fn push_exact_point(&mut self, x: f64, value: f64) {
+        if x.is_finite() && value.is_finite() {
+            self.exact_curve.push((x, value));
+        }
+    }
+
+    /// Draws the exact theory's map.
+    #[wasm_bindgen(js_name = drawExactMap)]
+    pub fn draw_exact_map(&mut self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+        let m = self.map_of("exact")?;
+        let root = canvas_area(canvas)?;
+        let frame = draw_slip_map(&root, m, &palette(dark, dpr)).map_err(other_error)?;
+        root.present().map_err(other_error)?;
+        self.exact_frame = Some(frame);
+        Ok(())
+    }
+
+    /// The status line of the exact theory's map: iterations, residual,
+    /// convergence and the time in ms.
+    #[wasm_bindgen(js_name = exactStatus)]
+    pub fn exact_status(&self, ms: f64) -> String {
+        match &self.exact_result {
+            Some(r) => format!(
+                "Exact theory: map in {} ms ({} iterations, residual {:.1e}{}); curve…",
+                page::fmt(ms.round(), 6),
+                r.iterations,
+                r.residual,
+                if r.converged { "" } else { ", not converged" }
+            ),
+            None => "Exact theory: solving the contact patch…".into(),
+        }
+    }
+}

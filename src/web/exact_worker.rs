@@ -1,0 +1,131 @@
+//! Kalker's exact theory for the page's Web Worker: `start` validates the
+//! case and the sweep once, then `solveMap` gives the map and
+//! `curvePoint(i)` one point of the saturation curve at a time, so that the
+//! worker reports progress and the page cancels (by ending the worker)
+//! between points.
+
+use super::{from_js, js_error, other_error, to_js};
+use crate::case::{parse_case, ExactReport, Problem};
+use crate::error::InputError;
+use crate::exact::{ExactOptions, ExactSolver};
+use crate::sweep::{check_sweep, creepage_at, curve_value, sweep_values, SweepSpec};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// One job of the exact theory: the validated problem, its options and
+/// its sweep.
+struct Job {
+    problem: Problem,
+    options: ExactOptions,
+    spec: SweepSpec,
+    x: Vec<f64>,
+}
+
+/// The exact theory's workspace in the worker.
+#[wasm_bindgen]
+pub struct ExactWorker {
+    solver: ExactSolver,
+    job: Option<Job>,
+}
+
+impl Default for ExactWorker {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[derive(Serialize)]
+struct CurvePoint {
+    x: f64,
+    value: f64,
+    converged: bool,
+}
+
+#[derive(Serialize)]
+struct Solution<'a> {
+    result: ExactReport,
+    map: &'a crate::map::ElementMap,
+}
+
+#[wasm_bindgen]
+impl ExactWorker {
+    /// An empty workspace.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> ExactWorker {
+        ExactWorker {
+            solver: ExactSolver::new(),
+            job: None,
+        }
+    }
+
+    /// Validates the case (the CLI's schema; its `exact` section, or the
+    /// defaults) and the sweep `{direction, from, to, points}` once, for
+    /// the calls that follow.
+    pub fn start(&mut self, case: JsValue, sweep: JsValue) -> Result<(), JsValue> {
+        let text = serde_json::to_string(&from_js(&case, "case")?).map_err(other_error)?;
+        let problem = parse_case(&text)
+            .and_then(|c| c.resolve())
+            .map_err(|e| js_error(&e))?;
+        let spec: SweepSpec =
+            serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
+                js_error(&InputError::Invalid {
+                    field: "sweep".into(),
+                    message: e.to_string().into(),
+                })
+            })?;
+        check_sweep(&spec, problem.creepage()).map_err(|e| js_error(&e))?;
+        let options = problem.exact_or_default();
+        let x = sweep_values(&spec);
+        self.job = Some(Job {
+            problem,
+            options,
+            spec,
+            x,
+        });
+        Ok(())
+    }
+
+    fn job(&self) -> Result<&Job, JsValue> {
+        self.job
+            .as_ref()
+            .ok_or_else(|| other_error("exact worker: start a job first"))
+    }
+
+    /// Solves the case's own creepage and returns `{result, map}`: the
+    /// report's `exact` section and the element map (hand both to
+    /// `Calculator.setExactSolution`).
+    #[wasm_bindgen(js_name = solveMap)]
+    pub fn solve_map(&mut self) -> Result<JsValue, JsValue> {
+        let job = self.job.as_ref().ok_or_else(|| other_error("no job"))?;
+        let (contact, creepage) = (job.problem.contact(), job.problem.creepage());
+        let r = self.solver.solve_valid(contact, creepage, &job.options);
+        let result = ExactReport::new(&r, job.options, contact.mu_n());
+        to_js(&Solution {
+            result,
+            map: self.solver.map(),
+        })
+    }
+
+    /// Number of points of the job's curve.
+    pub fn points(&self) -> Result<usize, JsValue> {
+        Ok(self.job()?.x.len())
+    }
+
+    /// Point `i` of the job's saturation curve: `{x, value, converged}`
+    /// with x in the sweep's SI unit and value F/(mu N) as the other
+    /// curves.
+    #[wasm_bindgen(js_name = curvePoint)]
+    pub fn curve_point(&mut self, i: usize) -> Result<JsValue, JsValue> {
+        let job = self.job.as_ref().ok_or_else(|| other_error("no job"))?;
+        let t = job.x[i.min(job.x.len() - 1)];
+        let c = creepage_at(job.spec.direction, job.problem.creepage(), t);
+        let contact = job.problem.contact();
+        let r = self.solver.solve_valid(contact, &c, &job.options);
+        let value = curve_value(job.spec.direction, r.fx, r.fy, t, contact.mu_n());
+        to_js(&CurvePoint {
+            x: t,
+            value,
+            converged: r.converged,
+        })
+    }
+}

@@ -1,0 +1,114 @@
+//! The `#[wasm_bindgen]` exports: the only place that knows about
+//! JavaScript (wasm32 only).
+//!
+//! - [`api`]: the documented JS API for documentation pages
+//!   (`evaluate(caseJson)` and friends, strings in, strings out, the same
+//!   JSON as the CLI).
+//! - [`calculator`]: the page's [`Calculator`]: it keeps the case's
+//!   validated problem, the FASTSIM workspaces and the last result between
+//!   frames, formats every number, and maps pixels to data for the hover
+//!   read-outs.
+//! - [`exact_worker`]: [`ExactWorker`], Kalker's exact theory for the
+//!   page's Web Worker.
+//!
+//! Every export validates through the core and throws a structured error
+//! (a JS `Error` with `field`, `value`, `allowed` and `message`, see
+//! [`js_error`]) on bad input, never a panic.
+
+pub mod api;
+pub mod calculator;
+pub mod exact_worker;
+
+pub use calculator::Calculator;
+pub use exact_worker::ExactWorker;
+
+use crate::error::InputError;
+use crate::plot::ellipse::Palette;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+#[wasm_bindgen(typescript_custom_section)]
+const ERROR_TYPE: &str = r#"
+/** What every railcontact function throws on bad input: the field as the
+ * case JSON writes it (e.g. "creepage.spin"), the value given (null when
+ * the error is not about a range or the value is not finite), the allowed
+ * range in words (null when not about a range), and the whole message as
+ * the CLI prints it (also in `message`). */
+export interface RailcontactError extends Error {
+  field: string;
+  value: number | null;
+  allowed: string | null;
+}
+"#;
+
+#[wasm_bindgen(start)]
+fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// An [`InputError`] as a JS `Error` whose `message` is the CLI's line and
+/// whose `field`, `value` and `allowed` properties carry its parts.
+pub fn js_error(e: &InputError) -> JsValue {
+    let d = e.to_data();
+    let err = js_sys::Error::new(&d.message);
+    let set = |k: &str, v: JsValue| {
+        let _ = js_sys::Reflect::set(&err, &JsValue::from_str(k), &v);
+    };
+    set("field", JsValue::from_str(&d.field));
+    set("value", d.value.map_or(JsValue::NULL, JsValue::from_f64));
+    set(
+        "allowed",
+        d.allowed.as_deref().map_or(JsValue::NULL, JsValue::from_str),
+    );
+    err.into()
+}
+
+/// A failure that is not about an input (a canvas without a 2d context,
+/// a drawing error), as a JS `Error` with `field` "page".
+pub fn other_error(message: impl std::fmt::Display) -> JsValue {
+    js_error(&InputError::Invalid {
+        field: "page".into(),
+        message: message.to_string().into(),
+    })
+}
+
+/// A plain JS value (objects, arrays, numbers) of a serialisable value.
+pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(other_error)
+}
+
+/// A JS value as `serde_json::Value` (through JSON text, so that one
+/// parser, with field paths, serves the CLI and the page).
+pub fn from_js(value: &JsValue, what: &str) -> Result<serde_json::Value, JsValue> {
+    let text = js_sys::JSON::stringify(value)
+        .ok()
+        .and_then(|s| s.as_string())
+        .ok_or_else(|| {
+            js_error(&InputError::Invalid {
+                field: what.to_string().into(),
+                message: "not a JSON value".into(),
+            })
+        })?;
+    serde_json::from_str(&text).map_err(|e| {
+        js_error(&InputError::Invalid {
+            field: what.to_string().into(),
+            message: e.to_string().into(),
+        })
+    })
+}
+
+fn palette(dark: bool, dpr: f64) -> Palette {
+    if dark { Palette::DARK } else { Palette::LIGHT }.scaled(dpr)
+}
+
+fn canvas_area(canvas: HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, Shift>, JsValue> {
+    let backend = CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| other_error("canvas: no 2d context"))?;
+    Ok(backend.into_drawing_area())
+}
