@@ -461,7 +461,16 @@ pub fn hertz_ellipse_from_shape(
     let c_max = s - c_min;
     // a^3 = 3 N D / (2 pi E* C_min) = 3 N (D + (K - D)/mc) / (2 pi E* (A + B)).
     let major = (3.0 * n * (d + (kk - d) / mc) / (2.0 * PI * estar * s)).cbrt();
-    let minor = k * major;
+    let mut minor = k * major;
+    // At the ends of its range (b/a = 0.01 or 100) the ratio must read back
+    // within it from the semi-axes (b / a), not an ulp outside.
+    for _ in 0..4 {
+        let ratio = if q <= 1.0 { minor / major } else { major / minor };
+        if limits::B_OVER_A.contains(ratio) {
+            break;
+        }
+        minor = f64::from_bits(minor.to_bits() + 1);
+    }
     let approach = 3.0 * n * kk / (2.0 * PI * estar * major);
     if q <= 1.0 {
         solution(major, minor, approach, c_min, c_max, n)

@@ -460,12 +460,19 @@ pub fn kalker_coefficients_with(
     Ok(match method {
         KalkerMethod::Table => KalkerCoefficients::from_array(table_method(b_over_a, nu)),
         KalkerMethod::HandbookFit => {
-            Limit {
+            let fit_range = Limit {
                 min: HANDBOOK_FIT_MIN,
                 max: HANDBOOK_FIT_MAX,
                 ..limits::B_OVER_A
+            };
+            if !fit_range.contains(b_over_a) {
+                // Say why 0.01..100 is not enough here.
+                return Err(InputError::OutOfRange {
+                    field: fit_range.field.into(),
+                    value: b_over_a,
+                    allowed: HANDBOOK_FIT_RANGE.into(),
+                });
             }
-            .check(b_over_a)?;
             let fit = handbook_fit(b_over_a);
             let c33 = table_method(b_over_a, nu)[3];
             KalkerCoefficients {

@@ -213,7 +213,7 @@ fn sweep_writes_one_csv_column_per_model() {
 fn sweep_with_a_bad_range_follows_the_error_contract() {
     let err = assert_rejected(&run(&["sweep", "-", "--to", "5"], GOOD));
     assert!(
-        err.contains("sweep.to") && err.contains("-1 <= creepage <= 1"),
+        err.contains("sweep.to") && err.contains("-1 <= xi <= 1"),
         "{err}"
     );
     let err = assert_rejected(&run(&["sweep", "-", "--points", "0"], GOOD));
@@ -412,7 +412,8 @@ fn bad_numbers_name_the_argument_and_the_allowed_range() {
     ] {
         let err = rejected_args(args);
         assert!(
-            err.contains("--points = ") && err.contains("allowed an integer, 2 <= points <= 2000"),
+            err.contains("--points = ")
+                && err.contains("allowed 2 <= points <= 2000, a whole number"),
             "{args:?}: {err}"
         );
     }

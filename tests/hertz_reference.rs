@@ -311,7 +311,7 @@ fn shape_inverse_range_ends_and_bad_values() {
             hertz_ellipse_from_shape(q, 6.0, 1e5, &m)
                 .unwrap_err()
                 .field(),
-            "b_over_a"
+            "contact.shape.b_over_a"
         );
     }
     for s in [0.0, -1.0, 1e-3, 3e4, f64::NAN] {
@@ -319,7 +319,7 @@ fn shape_inverse_range_ends_and_bad_values() {
             hertz_ellipse_from_shape(1.0, s, 1e5, &m)
                 .unwrap_err()
                 .field(),
-            "curvature_sum"
+            "contact.shape.curvature_sum"
         );
     }
 }
@@ -373,7 +373,7 @@ fn radii_give_the_documented_curvatures_and_name_bad_fields() {
     };
     assert_eq!(
         hertz_ellipse_from_radii(&bad, 1e5, &m).unwrap_err().field(),
-        "wheel_transverse"
+        "contact.radii.wheel_transverse"
     );
     // Both rolling-plane radii flat: A = 0.
     let flat = ContactRadii {
@@ -384,13 +384,13 @@ fn radii_give_the_documented_curvatures_and_name_bad_fields() {
         hertz_ellipse_from_radii(&flat, 1e5, &m)
             .unwrap_err()
             .field(),
-        "wheel_rolling"
+        "contact.radii.wheel_rolling"
     );
     // Out-of-range radii.
     for (v, field) in [
-        (1e-4, "rail_transverse"),
-        (2e4, "rail_transverse"),
-        (f64::NAN, "rail_transverse"),
+        (1e-4, "contact.radii.rail_transverse"),
+        (2e4, "contact.radii.rail_transverse"),
+        (f64::NAN, "contact.radii.rail_transverse"),
     ] {
         let bad = ContactRadii {
             rail_transverse: Some(v),
@@ -407,7 +407,7 @@ fn radii_give_the_documented_curvatures_and_name_bad_fields() {
     };
     assert_eq!(
         hertz_ellipse_from_radii(&bad, 1e5, &m).unwrap_err().field(),
-        "rail_longitudinal"
+        "contact.radii.rail_longitudinal"
     );
 }
 
@@ -420,12 +420,12 @@ fn bad_curvatures_and_loads_are_named() {
             .field()
             .to_string()
     };
-    assert_eq!(f(0.0, 1.0, 1e5), "curvature_a");
-    assert_eq!(f(f64::NAN, 1.0, 1e5), "curvature_a");
-    assert_eq!(f(1.0, 2e4, 1e5), "curvature_b");
-    assert_eq!(f(1.0, -1.0, 1e5), "curvature_b");
-    assert_eq!(f(1e-3, 1.1, 1e5), "curvature_a"); // A/B < 1e-3
-    assert_eq!(f(1.1, 1e-3, 1e5), "curvature_b"); // A/B > 1e3
+    assert_eq!(f(0.0, 1.0, 1e5), "contact.curvatures.a");
+    assert_eq!(f(f64::NAN, 1.0, 1e5), "contact.curvatures.a");
+    assert_eq!(f(1.0, 2e4, 1e5), "contact.curvatures.b");
+    assert_eq!(f(1.0, -1.0, 1e5), "contact.curvatures.b");
+    assert_eq!(f(1e-3, 1.1, 1e5), "contact.curvatures.a"); // A/B < 1e-3
+    assert_eq!(f(1.1, 1e-3, 1e5), "contact.curvatures.b"); // A/B > 1e3
     assert_eq!(f(1.0, 1.0, 0.0), "normal_load");
     assert_eq!(f(1.0, 1.0, f64::INFINITY), "normal_load");
     assert_eq!(f(1.0, 1.0, 2e7), "normal_load");

@@ -444,7 +444,7 @@ fn handbook_fit_is_closest_to_the_table_near_nu_028() {
 fn handbook_fit_refuses_b_over_a_outside_1_25_to_25() {
     for x in [0.03, 0.0399, 25.01, 50.0] {
         let e = kalker_coefficients_with(x, 0.28, KalkerMethod::HandbookFit).unwrap_err();
-        assert_eq!(e.field(), "b_over_a");
+        assert_eq!(e.field(), "contact.shape.b_over_a");
         assert!(e.to_string().contains("Handbook"), "{e}");
     }
     assert!(kalker_coefficients_with(0.04, 0.28, KalkerMethod::HandbookFit).is_ok());
@@ -581,17 +581,17 @@ fn bad_input_is_an_error_naming_the_field() {
     ] {
         for x in [f64::NAN, 0.0, -1.0, 1000.0, f64::INFINITY, 0.0099, 100.01] {
             let e = kalker_coefficients_with(x, 0.28, method).unwrap_err();
-            assert_eq!(e.field(), "b_over_a", "{method:?} {x}");
+            assert_eq!(e.field(), "contact.shape.b_over_a", "{method:?} {x}");
             assert!(e.to_string().contains("b/a"), "{e}");
         }
         for nu in [-0.1, 0.6, f64::NAN, 0.5000001] {
             let e = kalker_coefficients_with(1.0, nu, method).unwrap_err();
-            assert_eq!(e.field(), "poisson_ratio", "{method:?} {nu}");
+            assert_eq!(e.field(), "material.poisson_ratio", "{method:?} {nu}");
         }
     }
     assert_eq!(
         kalker_asymptote(f64::NAN, 0.2).unwrap_err().field(),
-        "b_over_a"
+        "contact.shape.b_over_a"
     );
 }
 

@@ -694,7 +694,7 @@ fn wheelset(level: usize) -> BoxedStrategy<Value> {
     object(
         level,
         vec![
-            field("speed", 40, num(level, lin(0.1, 150.0))),
+            field("speed", 40, num(level, lin(0.1, 200.0))),
             field("nominal_rolling_radius", 50, num(level, lin(0.1, 1.5))),
             field("half_contact_distance", 50, num(level, lin(0.2, 1.5))),
             field(
@@ -739,7 +739,7 @@ fn kinematics(level: usize) -> BoxedStrategy<Value> {
                 rolling_wheels(object(
                     level,
                     vec![
-                        required(level, "speed", num(level, lin(0.1, 150.0))),
+                        required(level, "speed", num(level, lin(0.1, 200.0))),
                         required(
                             level,
                             "angular_speed",
@@ -774,7 +774,7 @@ fn rolling_wheels(ws: BoxedStrategy<Value>) -> BoxedStrategy<Value> {
         };
         let sensible = |x: Option<f64>| x.filter(|x| (0.1..=1.5).contains(x));
         let (rl, rr) = (sensible(radius("left")), sensible(radius("right")));
-        if let (Some(s), Some(rl), Some(rr)) = (speed.filter(|s| (0.1..=150.0).contains(s)), rl, rr)
+        if let (Some(s), Some(rl), Some(rr)) = (speed.filter(|s| (0.1..=200.0).contains(s)), rl, rr)
         {
             if let Some(w) = v.get_mut("angular_speed").and_then(Value::as_object_mut) {
                 w.insert("left".into(), f((s * (1.0 + sl) / rl).min(2000.0)));
@@ -805,7 +805,7 @@ fn case_at(level: usize) -> BoxedStrategy<Value> {
         field("material", 30, material(level)),
         required(level, "normal_load", num(level, log(1e-3, 1e7))),
         field("friction", 20, num(level, log(1e-4, 2.0))),
-        field("speed", 40, num(level, lin(0.0, 150.0))),
+        field("speed", 40, num(level, lin(0.0, 200.0))),
         required(level, "contact", contact(level)),
         field("creepage", 20, creepage(level)),
         field(
@@ -1013,7 +1013,21 @@ fn special_case() -> impl Strategy<Value = Value> {
         })
 }
 
+/// True when the value holds an array anywhere (the schema has none).
+fn has_array(v: &Value) -> bool {
+    match v {
+        Value::Array(_) => true,
+        Value::Object(m) => m.values().any(has_array),
+        _ => false,
+    }
+}
+
 fn check_special(v: &Value) -> Result<(), String> {
+    // serde reads a struct from an array (its fields in order); parse_case
+    // rejects any array, naming its path, before a Case exists.
+    if has_array(v) {
+        return Ok(());
+    }
     match serde::Deserialize::deserialize(Special(v.clone())) {
         // A special where an integer or a string belongs: a type error,
         // which parse_case reports through serde_path_to_error.
@@ -1058,10 +1072,9 @@ fn cases_with_nan_and_infinities_are_rejected_with_a_real_field() {
     }
 }
 
-/// Syntax errors are errors of `case` (or of the field being read).
-/// Fails today: a text cut off where a key belongs (`{`,
-/// `{"normal_load": 1,`) is named `?` (serde_path_to_error's unknown
-/// segment), left for the rewrite of case.rs.
+/// Syntax errors are errors of `case` (or of the field being read). A
+/// text cut off where a key belongs (`{`, `{"normal_load": 1,`) was named
+/// `?` (serde_path_to_error's unknown segment).
 #[test]
 fn broken_json_texts_are_rejected_as_case_errors() {
     let mut failures = Vec::new();
@@ -1218,8 +1231,7 @@ fn nan_and_infinities_in_every_real_field_are_rejected_naming_that_field() {
 
 // ---------------------------------------------------------------------------
 // The failures the properties found, each as its minimal case: errors that
-// name a field the case does not have (left for the rewrite of case.rs;
-// these tests fail until then).
+// named a field the case does not have.
 
 /// Evaluates `json` and asserts the error names `expected`.
 fn rejected_naming(json: &str, expected: &str) {
@@ -1233,14 +1245,16 @@ fn rejected_naming(json: &str, expected: &str) {
 
 #[test]
 fn regression_friction_above_one_with_constant_coefficients_names_friction() {
-    // The case allows 1e-4 <= mu <= 2, the constant-coefficient model
-    // 0 <= mu <= 1, and names `constant_coefficient.friction`.
-    rejected_naming(
-        r#"{"normal_load": 1e5, "friction": 1.5,
+    // The case allowed 1e-4 <= mu <= 2, the constant-coefficient model
+    // 0 <= mu <= 1, and named `constant_coefficient.friction`. Every model
+    // now takes the case's range (limits::FRICTION): mu = 1.5 gives a
+    // report, mu = 2.5 is an error of `friction`.
+    let json = r#"{"normal_load": 1e5, "friction": 1.5,
             "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
-            "constant_coefficient": {"f11": 1, "f22": 1, "f23": 1}}"#,
-        "friction",
-    );
+            "constant_coefficient": {"f11": 1, "f22": 1, "f23": 1}}"#;
+    check_text(json, serde_json::from_str::<Value>(json).ok().as_ref()).unwrap();
+    assert!(parse_case(json).unwrap().evaluate().is_ok());
+    rejected_naming(&json.replace("1.5", "2.5"), "friction");
 }
 
 #[test]
@@ -1289,6 +1303,13 @@ fn regression_conicity_out_of_range_names_radii_conical_conicity() {
             "kinematics": {"straight_track": {"radii": {"conical": {"conicity": 2}}}}}"#,
         "kinematics.straight_track.radii.conical.conicity",
     );
+    // The same description in a curve.
+    rejected_naming(
+        r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+            "kinematics": {"curve": {"curve_radius": 300,
+              "wheelset": {"radii": {"conical": {"conicity": 2}}}}}}"#,
+        "kinematics.curve.wheelset.radii.conical.conicity",
+    );
 }
 
 #[test]
@@ -1305,6 +1326,19 @@ fn regression_wheel_creepage_out_of_range_names_an_input() {
               "yaw_rate": 0, "contact_angle": {"left": 0, "right": 0}}}}"#,
         "kinematics.wheel_speeds.angular_speed.left",
     );
+    let e = parse_case(
+        r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+            "kinematics": {"wheel_speeds": {"speed": 20,
+              "angular_speed": {"left": 100, "right": 43.478},
+              "rolling_radius": {"left": 0.46, "right": 0.46},
+              "half_contact_distance": 0.75, "lateral_velocity": 0, "yaw_angle": 0,
+              "yaw_rate": 0, "contact_angle": {"left": 0, "right": 0}}}}"#,
+    )
+    .unwrap()
+    .evaluate()
+    .unwrap_err();
+    assert_eq!(e.value(), Some(100.0));
+    assert!(e.allowed().unwrap().contains("-1 <= xi <= 1"), "{e}");
 }
 
 #[test]
@@ -1315,6 +1349,19 @@ fn regression_wheelset_lateral_creepage_out_of_range_names_an_input() {
         r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
             "kinematics": {"straight_track": {"speed": 0.1, "lateral_velocity": 10}}}"#,
         "kinematics.straight_track.lateral_velocity",
+    );
+    rejected_naming(
+        r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+            "kinematics": {"curve": {"curve_radius": -300,
+              "wheelset": {"speed": 0.1, "lateral_velocity": 10}}}}"#,
+        "kinematics.curve.wheelset.lateral_velocity",
+    );
+    // A roll rate alone (seed 001's r phi_w' term) names the roll rate.
+    rejected_naming(
+        r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+            "kinematics": {"curve": {"curve_radius": 10,
+              "wheelset": {"speed": 0.1, "roll_rate": 9.4}}}}"#,
+        "kinematics.curve.wheelset.roll_rate",
     );
 }
 
@@ -1339,4 +1386,40 @@ fn regression_large_linear_force_is_not_a_power_error() {
     if let Err(e) = parse_case(json).unwrap().evaluate() {
         check_rejection(e.field(), &e.to_string(), Some(&v)).unwrap();
     }
+}
+
+#[test]
+fn regression_shape_at_the_ends_of_its_ratio_range_gives_a_report() {
+    // b/a = 0.01 (allowed) came back from Hertz as 0.009999999999999998 and
+    // was rejected naming `contact.semi_axes.b`, which the case lacks.
+    for (q, s) in [(0.01, 145.6369511421457), (100.0, 145.6369511421457), (0.01, 2e-3)] {
+        let json = format!(
+            r#"{{"normal_load": 1, "contact": {{"shape": {{"b_over_a": {q}, "curvature_sum": {s}}}}}}}"#
+        );
+        check_text(&json, serde_json::from_str::<Value>(&json).ok().as_ref()).unwrap();
+        assert!(parse_case(&json).unwrap().evaluate().is_ok(), "{json}");
+    }
+}
+
+#[test]
+fn regression_an_array_for_an_object_is_rejected_naming_its_path() {
+    // `"material": [1.0]` was read as shear_modulus = 1 and rejected naming
+    // `material.shear_modulus`, which the case does not write.
+    rejected_naming(
+        r#"{"material": [1.0], "normal_load": 1,
+            "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}}"#,
+        "material",
+    );
+    rejected_naming(
+        r#"{"normal_load": 1, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+            "kinematics": {"wheel_speeds": {"speed": 20, "angular_speed": [43.478, 43.478],
+              "rolling_radius": {"left": 0.46, "right": 0.46},
+              "half_contact_distance": 0.75, "lateral_velocity": 0, "yaw_angle": 0,
+              "yaw_rate": 0, "contact_angle": {"left": 0, "right": 0}}}}"#,
+        "kinematics.wheel_speeds.angular_speed",
+    );
+    // Text after the case is a syntax error of the case.
+    let e = parse_case(r#"{"normal_load": 1, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}} x"#)
+        .unwrap_err();
+    assert_eq!(e.field(), "case");
 }

@@ -475,7 +475,7 @@ fn bad_inputs_are_named() {
     assert_eq!(f(0.0, 0.3, 0.3, 0.0), "normal_load");
     assert_eq!(f(N, f64::NAN, 0.3, 0.0), "friction");
     assert_eq!(f(N, 2.5, 0.3, 0.0), "friction");
-    assert_eq!(f(N, 0.3, 0.6, 0.0), "poisson_ratio");
+    assert_eq!(f(N, 0.3, 0.6, 0.0), "material.poisson_ratio");
     assert_eq!(f(N, 0.3, 0.3, f64::INFINITY), "x");
     assert_eq!(f(N, 0.3, 0.3, f64::NAN), "x");
     let bad = ContactEllipse { a: 0.0, b: 0.01 };
@@ -483,7 +483,7 @@ fn bad_inputs_are_named() {
         surface_stresses_full_sliding(&bad, N, 0.3, 0.3, 0.0)
             .unwrap_err()
             .field(),
-        "a"
+        "contact.semi_axes.a"
     );
     let p = surface_stress_profile_full_sliding(&e, N, 0.3, 0.3, 1).unwrap_err();
     assert_eq!(p.field(), "n");

@@ -1,21 +1,47 @@
-//! The wasm binding and the canvas drawing, in headless Chromium
-//! (`cargo test --target wasm32-unknown-unknown --test web`).
+//! The wasm API and the canvas drawing, in headless Chromium
+//! (`cargo test --target wasm32-unknown-unknown --test web`, `make
+//! wasm-test`): the documentation-page functions of `web::api` (JSON text
+//! in, the CLI's text out), the page's `Calculator`, the exact theory's
+//! `ExactWorker`, the structured errors, and two timing tests (printed,
+//! never asserted; small in a debug build, full size under `make bench`).
 #![cfg(target_arch = "wasm32")]
 
-use railcontact::web::{draw_contact_ellipse_js, evaluate};
+use railcontact::web::api::{
+    element_map_csv, element_map_json, element_map_svg, evaluate, limits_json, normalise_case,
+    sweep_csv, sweep_curves,
+};
+use railcontact::web::{Calculator, ExactWorker};
+use serde_json::Value;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn case(a: f64, xi: f64) -> JsValue {
-    let text = format!(
+/// A case on Kalker's b/a = 1, nu = 1/4 table point, as JSON text.
+fn case_text(a: f64, xi: f64) -> String {
+    format!(
         r#"{{"material": {{"shear_modulus": 8.2e10, "poisson_ratio": 0.25}},
             "normal_load": 1e5, "friction": 0.3,
             "contact": {{"semi_axes": {{"a": {a}, "b": 0.006}}}},
             "creepage": {{"longitudinal": {xi}, "lateral": 0.0, "spin": 0.0}}}}"#
-    );
-    js_sys::JSON::parse(&text).unwrap()
+    )
+}
+
+/// The same case as a JS object (what the page's calculator takes).
+fn case(a: f64, xi: f64) -> JsValue {
+    js_sys::JSON::parse(&case_text(a, xi)).unwrap()
+}
+
+fn sweep_text(direction: &str, to: f64) -> String {
+    format!(r#"{{"direction": "{direction}", "from": 0, "to": {to}, "points": 100}}"#)
+}
+
+fn sweep(direction: &str, to: f64) -> JsValue {
+    js_sys::JSON::parse(&sweep_text(direction, to)).unwrap()
+}
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).unwrap()
 }
 
 fn get(obj: &JsValue, path: &[&str]) -> JsValue {
@@ -24,61 +50,20 @@ fn get(obj: &JsValue, path: &[&str]) -> JsValue {
     })
 }
 
-#[wasm_bindgen_test]
-fn evaluate_returns_linear_forces_as_a_plain_object() {
-    let report = evaluate(case(0.006, 1e-3)).unwrap();
-    let fx = get(&report, &["linear", "fx"]).as_f64().unwrap();
-    // Fx = -G c^2 c11 xi with c11 = 4.12 (Kalker, b/a = 1, nu = 1/4).
-    let expected = -8.2e10 * 3.6e-5 * 4.12 * 1e-3;
-    assert!((fx - expected).abs() < 1e-6 * expected.abs(), "fx = {fx}");
-    assert_eq!(get(&report, &["kalker", "c11"]).as_f64(), Some(4.12));
+fn as_json(v: &JsValue) -> Value {
+    json(&js_sys::JSON::stringify(v).unwrap().as_string().unwrap())
 }
 
-#[wasm_bindgen_test]
-fn bad_input_is_an_exception_naming_the_field() {
-    let err = evaluate(case(-0.006, 1e-3)).unwrap_err();
-    let msg = JsValue::from(err);
-    let text = js_sys::Reflect::get(&msg, &JsValue::from_str("message"))
-        .unwrap()
-        .as_string()
-        .unwrap();
-    assert!(text.contains("contact.semi_axes.a"), "{text}");
-}
-
-#[wasm_bindgen_test]
-fn draws_the_ellipse_on_a_canvas() {
-    let document = web_sys::window().unwrap().document().unwrap();
-    let canvas: web_sys::HtmlCanvasElement = document
-        .create_element("canvas")
-        .unwrap()
-        .dyn_into()
-        .unwrap();
-    canvas.set_width(300);
-    canvas.set_height(200);
-    draw_contact_ellipse_js(canvas.clone(), case(0.006, 1e-3), false).unwrap();
-    let url = canvas.to_data_url().unwrap();
-    assert!(url.starts_with("data:image/png;base64,"));
-    // Something other than the white background was drawn at the centre.
-    let ctx: web_sys::CanvasRenderingContext2d = canvas
-        .get_context("2d")
-        .unwrap()
-        .unwrap()
-        .dyn_into()
-        .unwrap();
-    let data = ctx.get_image_data(140.0, 90.0, 20.0, 20.0).unwrap().data();
-    assert!(
-        data.chunks(4).any(|px| px[0] < 250 || px[1] < 250),
-        "centre of the canvas is blank"
-    );
-}
-
-use railcontact::web::Calculator;
-
-fn sweep(direction: &str, to: f64) -> JsValue {
-    js_sys::JSON::parse(&format!(
-        r#"{{"direction": "{direction}", "from": 0, "to": {to}, "points": 100}}"#
-    ))
-    .unwrap()
+/// The structured error's parts: (field, value, allowed, message); checks
+/// that it is a JS `Error`.
+fn error_parts(e: &JsValue) -> (String, Option<f64>, Option<String>, String) {
+    assert!(e.is_instance_of::<js_sys::Error>(), "thrown value is an Error");
+    (
+        get(e, &["field"]).as_string().expect("field is a string"),
+        get(e, &["value"]).as_f64(),
+        get(e, &["allowed"]).as_string(),
+        get(e, &["message"]).as_string().expect("message is a string"),
+    )
 }
 
 fn canvas(w: u32, h: u32) -> web_sys::HtmlCanvasElement {
@@ -102,54 +87,223 @@ fn distinct_colours(c: &web_sys::HtmlCanvasElement) -> usize {
         .data();
     let mut seen = std::collections::BTreeSet::new();
     for px in data.chunks(4).step_by(7) {
-        seen.insert((px[0], px[1], px[2]));
+        seen.insert((px[0], px[1], px[2], px[3]));
     }
     seen.len()
 }
 
+// ---- the documentation-page API: strings in, strings out ----
+
 #[wasm_bindgen_test]
-fn calculator_updates_and_draws_curves_and_map() {
+fn evaluate_returns_the_clis_report_with_the_linear_force() {
+    let text = case_text(0.006, 1e-3);
+    let out = evaluate(&text).unwrap();
+    // The very text `railcontact eval` prints for the case.
+    assert_eq!(out, railcontact::case::evaluate_json(&text).unwrap());
+    let report = json(&out);
+    let fx = report["linear"]["fx"].as_f64().unwrap();
+    // Fx = -G c^2 c11 xi with c11 = 4.12 (Kalker, b/a = 1, nu = 1/4).
+    let expected = -8.2e10 * 3.6e-5 * 4.12 * 1e-3;
+    assert!((fx - expected).abs() < 1e-6 * expected.abs(), "fx = {fx}");
+    assert_eq!(report["kalker"]["c11"].as_f64(), Some(4.12));
+}
+
+#[wasm_bindgen_test]
+fn bad_input_throws_a_structured_error_naming_the_field() {
+    let e = evaluate(&case_text(-0.006, 1e-3)).unwrap_err();
+    let (field, value, allowed, message) = error_parts(&e);
+    assert_eq!(field, "contact.semi_axes.a");
+    assert_eq!(value, Some(-0.006));
+    let allowed = allowed.expect("a range error says the allowed range");
+    assert!(message.starts_with("contact.semi_axes.a = -0.006 is out of range: allowed "));
+    assert!(message.ends_with(&allowed), "{message}");
+    // The message is the CLI's line (after its "error: ").
+    let cli = railcontact::case::evaluate_json(&case_text(-0.006, 1e-3)).unwrap_err();
+    assert_eq!(message, cli.to_string());
+    // Not about a range: value and allowed are null, the field still named.
+    let e = evaluate(r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006}}}"#).unwrap_err();
+    let (field, value, allowed, message) = error_parts(&e);
+    assert!(field.starts_with("contact.semi_axes"), "{field}: {message}");
+    assert_eq!((value, allowed), (None, None));
+    let (field, ..) = error_parts(&evaluate("{not json").unwrap_err());
+    assert_eq!(field, "case");
+    // A non-finite value crosses as null; the message keeps it.
+    let e = evaluate(&case_text(0.006, 1e-3).replace("1e5", "1e400")).unwrap_err();
+    let (field, value, _, message) = error_parts(&e);
+    assert_eq!(field, "normal_load");
+    assert_eq!(value, None, "{message}");
+}
+
+#[wasm_bindgen_test]
+fn sweeps_and_maps_are_the_clis_text() {
+    let text = case_text(0.006, 2e-3);
+    let s = sweep_text("lateral", 0.01);
+    let csv = sweep_csv(&text, &s).unwrap();
+    let lines: Vec<&str> = csv.trim_end().lines().collect();
+    assert_eq!(lines.len(), 101, "header and 100 points");
+    assert!(lines[0].starts_with("eta,linear,"), "{}", lines[0]);
+    assert!(lines[0].ends_with(",fastsim"), "{}", lines[0]);
+    let curves = json(&sweep_curves(&text, &s).unwrap());
+    assert_eq!(curves["x"].as_array().unwrap().len(), 100);
+    let series = curves["series"].as_array().unwrap();
+    assert_eq!(series.len(), lines[0].split(',').count() - 1);
+    assert!(series.iter().all(|c| c["values"].as_array().unwrap().len() == 100));
+    let (field, ..) = error_parts(&sweep_csv(&text, &sweep_text("sideways", 0.01)).unwrap_err());
+    assert!(field.starts_with("sweep"), "{field}");
+    let (field, ..) = error_parts(
+        &sweep_csv(&text, r#"{"direction": "lateral", "from": 0, "to": 0.01, "points": 1}"#)
+            .unwrap_err(),
+    );
+    assert!(field.starts_with("sweep"), "{field}");
+
+    let map = json(&element_map_json(&text, "fastsim").unwrap());
+    let (nx, ny) = (map["nx"].as_u64().unwrap(), map["ny"].as_u64().unwrap());
+    assert_eq!((nx, ny), (50, 50), "the default FASTSIM grid");
+    assert_eq!(map["x"].as_array().unwrap().len(), 2500);
+    let csv = element_map_csv(&text, "fastsim").unwrap();
+    assert_eq!(csv.trim_end().lines().count(), 2501);
+    assert!(csv.starts_with("x_m,y_m,"));
+    assert!(element_map_svg(&text, "fastsim").unwrap().starts_with("<svg"));
+    let exact = text.replacen('{', r#"{"exact": {"n": 8},"#, 1);
+    let map = json(&element_map_json(&exact, "exact").unwrap());
+    assert_eq!(map["x"].as_array().unwrap().len(), 64);
+    let (field, ..) = error_parts(&element_map_csv(&text, "bogus").unwrap_err());
+    assert_eq!(field, "model");
+}
+
+#[wasm_bindgen_test]
+fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
+    let text = r#"{"normal_load": 1e5, "contact": {"radii": {"wheel_rolling": 0.46, "rail_transverse": 0.3}},
+                   "creepage": {"lateral": 0.001}}"#;
+    let normal = normalise_case(text).unwrap();
+    let n = json(&normal);
+    assert!(n["material"]["poisson_ratio"].is_number(), "defaults filled in");
+    assert!(n["fastsim"]["nx"].is_number());
+    assert_eq!(evaluate(&normal).unwrap(), evaluate(text).unwrap());
+    let (field, ..) = error_parts(&normalise_case(r#"{"normal_load": -1}"#).unwrap_err());
+    assert!(field == "normal_load" || field == "contact", "{field}");
+    let limits = json(&limits_json());
+    let fields: Vec<&str> = limits
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|l| l["field"].as_str())
+        .collect();
+    for f in ["normal_load", "friction", "material.poisson_ratio", "fastsim.nx", "exact.n"] {
+        assert!(fields.contains(&f), "limits lists {f}");
+    }
+}
+
+// ---- the page's calculator ----
+
+#[wasm_bindgen_test]
+fn calculator_lists_its_inputs_models_and_presets() {
+    let calc = Calculator::new();
+    let inputs = as_json(&calc.inputs().unwrap());
+    let keys: Vec<&str> = inputs
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["key"].as_str().unwrap())
+        .collect();
+    for k in [
+        "ba", "csum", "rw", "rwt", "rrt", "rrl", "ca", "cb", "sa", "sb", "load", "mu", "speed",
+        "E", "G", "nu", "xi", "eta", "phi", "grid", "exactn",
+    ] {
+        assert!(keys.contains(&k), "input {k}");
+    }
+    assert!(inputs
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|i| i["field"].is_string() && i["allowed"].is_string()));
+    let models = as_json(&calc.models().unwrap());
+    assert!(models.as_array().unwrap().iter().any(|m| m["key"] == "fastsim"));
+    let presets = as_json(&calc.presets().unwrap());
+    let n = presets.as_array().unwrap().len();
+    assert!(n >= 4, "{n} presets");
+    for i in 0..n {
+        let c = calc.preset_case(i).unwrap();
+        let text = js_sys::JSON::stringify(&c).unwrap().as_string().unwrap();
+        assert!(evaluate(&text).is_ok(), "preset {i} evaluates");
+    }
+    assert!(calc.preset_case(n).is_err());
+}
+
+#[wasm_bindgen_test]
+fn set_input_reads_display_units_and_names_the_field_on_bad_text() {
+    let calc = Calculator::new();
+    let c = calc.preset_case(0).unwrap();
+    let set = calc.set_input(c.clone(), "normal_load", "120.5").unwrap();
+    assert_eq!(get(&set, &["normal_load"]).as_f64(), Some(120_500.0));
+    assert_eq!(
+        calc.display_text(set.clone(), "normal_load").unwrap().as_deref(),
+        Some("120.5")
+    );
+    let e = calc.set_input(c.clone(), "normal_load", "-1").unwrap_err();
+    let (field, value, allowed, message) = error_parts(&e);
+    assert_eq!(field, "normal_load");
+    assert_eq!(value, Some(-1000.0));
+    assert_eq!(allowed.as_deref(), Some("1e-3 N <= N <= 1e7 N"));
+    assert_eq!(
+        message,
+        "normal_load = -1000 is out of range: allowed 1e-3 N <= N <= 1e7 N"
+    );
+    let (field, ..) = error_parts(&calc.set_input(c.clone(), "material.poisson_ratio", "abc").unwrap_err());
+    assert_eq!(field, "material.poisson_ratio");
+    // The case passed in is not changed by a failed edit.
+    assert_eq!(get(&c, &["normal_load"]).as_f64(), Some(100_000.0));
+}
+
+#[wasm_bindgen_test]
+fn calculator_updates_draws_and_reads_out_under_the_pointer() {
     let mut calc = Calculator::new();
     let report = calc
         .update(case(0.006, 2e-3), sweep("longitudinal", 0.01))
         .unwrap();
-    let slip = get(&report, &["fastsim", "slip_fraction"])
-        .as_f64()
-        .unwrap();
-    assert!(
-        slip > 0.0 && slip < 1.0,
-        "partial slip at xi = 2e-3: {slip}"
-    );
+    let r = as_json(&report);
+    // The report is the CLI's for the same case.
+    assert_eq!(r, json(&evaluate(&case_text(0.006, 2e-3)).unwrap()));
+    let slip = r["fastsim"]["slip_fraction"].as_f64().unwrap();
+    assert!(slip > 0.0 && slip < 1.0, "partial slip at xi = 2e-3: {slip}");
+
+    let view = as_json(&calc.view().unwrap());
+    let forces = view["forces"].as_array().unwrap();
+    let fastsim = forces.iter().find(|row| row["key"] == "fastsim").unwrap();
+    let shown: f64 = fastsim["cells"][0].as_str().unwrap().parse().unwrap();
+    let fx_kn = r["fastsim"]["fx"].as_f64().unwrap() / 1e3;
+    assert!((shown - fx_kn).abs() <= 1e-3 * fx_kn.abs(), "{shown} vs {fx_kn} kN");
+    assert!(view["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|c| c[0] == "out-a"));
+
+    let e = canvas(300, 200);
+    calc.draw_ellipse(e.clone(), false, 1.0).unwrap();
+    assert!(distinct_colours(&e) > 2, "the ellipse canvas is not blank");
     let c = canvas(640, 360);
-    let frame = calc
-        .draw_curves(c.clone(), vec![], 1e3, "xi [per mille]", false, 1.0)
-        .unwrap();
-    assert_eq!(get(&frame, &["x_max"]).as_f64(), Some(10.0));
-    assert!(
-        distinct_colours(&c) > 8,
-        "the curves canvas shows the models' colours"
-    );
+    calc.draw_curves(c.clone(), vec![], false, 1.0).unwrap();
+    assert!(distinct_colours(&c) > 8, "the curves canvas shows the models' colours");
     let m = canvas(480, 360);
     calc.draw_map(m.clone(), true, 2.0).unwrap();
     assert!(distinct_colours(&m) > 5, "the map is not blank");
-    let arrays = calc.map_arrays().unwrap();
-    let x: js_sys::Float64Array = get(&arrays, &["x"]).dyn_into().unwrap();
-    assert_eq!(
-        x.length(),
-        50 * 50,
-        "the default 50 x 50 grid, as a Float64Array"
-    );
-    let slipping: js_sys::Uint8Array = get(&arrays, &["slipping"]).dyn_into().unwrap();
-    assert_eq!(slipping.length(), 2500);
-    // Hover: the element at the centre exists, a point outside does not.
-    assert!(calc.map_element_at(0.0, 0.0).unwrap().is_object());
-    assert!(calc.map_element_at(0.01, 0.0).unwrap().is_null());
-    let at = calc.curves_at(0.005, vec!["tanh".into()]).unwrap();
-    assert_eq!(
-        js_sys::Array::from(&at).length(),
-        8,
-        "linear, six laws, FASTSIM"
-    );
+
+    // Hover: the curves at the middle of the plot, the map's centre
+    // element, nothing far outside.
+    let hover = calc.curves_hover(320.0, 180.0, vec!["tanh".into()]).unwrap();
+    let text = get(&hover, &["text"]).as_string().unwrap();
+    assert!(text.contains("ξ"), "{text}");
+    assert!(!text.contains("tanh"), "hidden curves are not read out: {text}");
+    assert!(calc.curves_hover(1.0, 1.0, vec![]).unwrap().is_null());
+    let centre = calc.map_hover("fastsim", 240.0, 180.0).unwrap().unwrap();
+    assert!(centre.starts_with("element at"), "{centre}");
+    assert_eq!(calc.map_hover("fastsim", 1.0, 1.0).unwrap(), None);
+
+    let csv = calc.curves_csv(vec!["tanh".into()]).unwrap();
+    assert!(!csv.lines().next().unwrap().contains("tanh"));
+    assert_eq!(calc.map_csv("fastsim").unwrap().trim_end().lines().count(), 2501);
+    assert!(calc.curves_svg(vec![]).unwrap().starts_with("<svg"));
 }
 
 #[wasm_bindgen_test]
@@ -157,15 +311,100 @@ fn calculator_keeps_the_last_good_result_after_bad_input() {
     let mut calc = Calculator::new();
     calc.update(case(0.006, 1e-3), sweep("lateral", 0.01))
         .unwrap();
-    let before = calc.curves_csv().unwrap();
-    assert!(calc
-        .update(case(0.006, f64::MAX), sweep("lateral", 0.01))
-        .is_err());
-    assert!(calc
+    let before = calc.curves_csv(vec![]).unwrap();
+    let view = as_json(&calc.view().unwrap());
+    let e = calc
+        .update(case(0.006, 5.0), sweep("lateral", 0.01))
+        .unwrap_err();
+    assert_eq!(error_parts(&e).0, "creepage.longitudinal");
+    let e = calc
         .update(case(0.006, 1e-3), sweep("lateral", 7.0))
-        .is_err());
-    assert_eq!(calc.curves_csv().unwrap(), before);
+        .unwrap_err();
+    assert!(error_parts(&e).0.starts_with("sweep"));
+    assert_eq!(calc.curves_csv(vec![]).unwrap(), before);
+    assert_eq!(as_json(&calc.view().unwrap()), view);
+    let c = canvas(640, 360);
+    calc.draw_curves(c.clone(), vec![], false, 1.0).unwrap();
+    assert!(distinct_colours(&c) > 8, "the last good curves still draw");
 }
+
+#[wasm_bindgen_test]
+fn import_and_export_keep_the_report_to_the_last_digit() {
+    let calc = Calculator::new();
+    let text = r#"{"normal_load": 9.7e4, "friction": 0.37,
+        "contact": {"radii": {"wheel_rolling": 0.4603, "wheel_transverse": null, "rail_transverse": 0.3}},
+        "creepage": {"longitudinal": 1.5e-3, "lateral": 1e-4, "spin": 0.07},
+        "fastsim": {"nx": 31, "ny": 17, "bound": "parabolic"},
+        "laws": {"polach2005": {"k_a": 0.3, "k_s": 0.1, "a_ratio": 0.4, "b": 0.2}}}"#;
+    let imported = calc.import_case(text).unwrap();
+    let kept = as_json(&get(&imported, &["kept"]));
+    assert_eq!(kept.as_array().unwrap().len(), 2, "Polach set and grid: {kept}");
+    let exported = calc.export_case(get(&imported, &["case"])).unwrap();
+    assert_eq!(evaluate(&exported).unwrap(), evaluate(text).unwrap());
+    let e = calc
+        .import_case(r#"{"normal_load": 1e5, "friction": 3, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}}"#)
+        .unwrap_err();
+    let (field, _, allowed, _) = error_parts(&e);
+    assert_eq!(field, "friction");
+    assert_eq!(allowed.as_deref(), Some("1e-4 <= mu <= 2"));
+}
+
+// ---- the exact theory's worker ----
+
+#[wasm_bindgen_test]
+fn exact_worker_hands_its_map_to_the_calculator() {
+    let text = r#"{"material": {"shear_modulus": 8.2e10, "poisson_ratio": 0.25},
+        "normal_load": 1e5, "friction": 0.3,
+        "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
+        "creepage": {"longitudinal": 2e-3}, "exact": {"n": 16}}"#;
+    let case = || js_sys::JSON::parse(text).unwrap();
+    let mut worker = ExactWorker::new();
+    assert!(worker.solve_map().is_err(), "no job yet");
+    worker.start(case(), sweep("longitudinal", 0.01)).unwrap();
+    let out = worker.solve_map().unwrap();
+    assert_eq!(get(&out, &["result", "converged"]).as_bool(), Some(true));
+    let fx = get(&out, &["result", "fx"]).as_f64().unwrap();
+    assert!(fx < 0.0 && fx > -0.3e5, "braking, within mu N: {fx}");
+    // The worker's result is the report's exact section.
+    let report = json(&evaluate(text).unwrap());
+    assert_eq!(as_json(&get(&out, &["result"])), report["exact"]);
+    let points = worker.points().unwrap();
+    assert_eq!(points, 100);
+    let first = worker.curve_point(0).unwrap();
+    assert_eq!(get(&first, &["value"]).as_f64(), Some(0.0));
+    let end = worker.curve_point(points - 1).unwrap();
+    assert!(get(&end, &["value"]).as_f64().unwrap() > 0.9);
+    assert_eq!(get(&end, &["x"]).as_f64(), Some(0.01));
+    let e = worker
+        .start(case(), sweep("longitudinal", 7.0))
+        .unwrap_err();
+    assert!(error_parts(&e).0.starts_with("sweep"));
+
+    let mut calc = Calculator::new();
+    calc.update(case(), sweep("longitudinal", 0.01)).unwrap();
+    calc.set_exact_solution(out.clone()).unwrap();
+    calc.push_exact_point(0.005, 0.8);
+    let c = canvas(480, 360);
+    calc.draw_exact_map(c.clone(), false, 1.0).unwrap();
+    assert!(distinct_colours(&c) > 5);
+    let centre = calc.map_hover("exact", 240.0, 180.0).unwrap().unwrap();
+    assert!(centre.starts_with("element at"), "{centre}");
+    let view = as_json(&calc.view().unwrap());
+    assert!(view["forces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|row| row["key"] == "exact"));
+    assert!(calc.exact_status(12.0).contains("iterations"));
+    assert!(
+        calc.set_exact_solution(js_sys::Object::new().into()).is_err(),
+        "a malformed solution is refused"
+    );
+    calc.clear_exact();
+    assert!(calc.map_csv("exact").is_err(), "cleared");
+}
+
+// ---- timings (printed, never asserted) ----
 
 fn now() -> f64 {
     web_sys::window().unwrap().performance().unwrap().now()
@@ -176,122 +415,95 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// Full size under `make bench` (release); a token run in a debug build,
+/// so that `make test` spends no seconds here.
+const FULL: bool = !cfg!(debug_assertions);
+
+fn log(text: &str) {
+    web_sys::console::log_1(&text.into());
+}
+
 /// The partial-slip case of the browser timings and of benches/fastsim.rs.
-fn timing_case() -> railcontact::case::Prepared {
+fn timing_problem() -> railcontact::case::Problem {
     railcontact::case::parse_case(
         r#"{"normal_load": 1e5, "friction": 0.3, "material": {"shear_modulus": 8.2e10, "poisson_ratio": 0.25},
             "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
             "creepage": {"longitudinal": 1e-3, "lateral": 5e-4, "spin": 0.3}}"#,
     )
     .unwrap()
-    .prepare()
+    .resolve()
     .unwrap()
 }
 
-/// Browser timing of FASTSIM (printed, never asserted: these machines are
-/// noisy). Compare with `make bench` (criterion, native).
+/// Browser timing of FASTSIM. Compare with `make bench` (criterion,
+/// native).
 #[wasm_bindgen_test]
 fn timing_fastsim_in_the_browser() {
     use railcontact::fastsim::{fastsim_curve, FastsimOptions, FastsimSolver};
-    let p = timing_case();
+    let (reps, inner, n) = if FULL { (31, 10, 100) } else { (3, 1, 40) };
+    let p = timing_problem();
     let mut solver = FastsimSolver::new();
     let big = FastsimOptions {
-        nx: 100,
-        ny: 100,
+        nx: n,
+        ny: n,
         ..FastsimOptions::default()
     };
-    let input = p.fastsim_input(p.creepage);
     let mut per_element = Vec::new();
-    for _ in 0..31 {
+    for _ in 0..reps {
         let t0 = now();
-        for _ in 0..10 {
-            solver.solve(&input, &big).unwrap();
+        for _ in 0..inner {
+            solver.solve(p.contact(), p.creepage(), &big).unwrap();
         }
-        per_element.push((now() - t0) / 10.0 * 1e6 / 1e4);
+        per_element.push((now() - t0) / inner as f64 * 1e6 / (n * n) as f64);
     }
     let small = FastsimOptions {
         nx: 40,
         ny: 40,
         ..FastsimOptions::default()
     };
-    let scales: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
+    let points = if FULL { 100 } else { 10 };
+    let scales: Vec<f64> = (0..points).map(|i| i as f64 * 0.1).collect();
     let mut curve = Vec::new();
-    for _ in 0..31 {
+    for _ in 0..reps {
         let t0 = now();
-        fastsim_curve(&mut solver, &input, &small, &scales).unwrap();
+        fastsim_curve(&mut solver, p.contact(), p.creepage(), &small, &scales).unwrap();
         curve.push(now() - t0);
     }
-    web_sys::console::log_1(
-        &format!(
-            "wasm timing: FASTSIM 100x100 {:.2} ns/element (median of 31); 100-point curve on 40x40 {:.3} ms (median of 31)",
-            median(per_element),
-            median(curve)
-        )
-        .into(),
-    );
+    log(&format!(
+        "wasm timing{}: FASTSIM {n}x{n} {:.2} ns/element (median of {reps}); {points}-point curve on 40x40 {:.3} ms (median of {reps})",
+        if FULL { "" } else { " (debug build, token size: run make bench)" },
+        median(per_element),
+        median(curve)
+    ));
 }
 
-#[wasm_bindgen_test]
-fn exact_worker_hands_its_map_to_the_calculator() {
-    use railcontact::web::ExactWorker;
-    let text = r#"{"material": {"shear_modulus": 8.2e10, "poisson_ratio": 0.25},
-        "normal_load": 1e5, "friction": 0.3,
-        "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
-        "creepage": {"longitudinal": 2e-3}, "exact": {"n": 16}}"#;
-    let case = || js_sys::JSON::parse(text).unwrap();
-    let mut worker = ExactWorker::new();
-    let out = worker.solve_map(case()).unwrap();
-    assert_eq!(get(&out, &["result", "converged"]).as_bool(), Some(true));
-    let fx = get(&out, &["result", "fx"]).as_f64().unwrap();
-    assert!(fx < 0.0 && fx > -0.3e5, "braking, within mu N: {fx}");
-    let first = worker
-        .curve_point(case(), sweep("longitudinal", 0.01), 0)
-        .unwrap();
-    assert_eq!(get(&first, &["value"]).as_f64(), Some(0.0));
-    let end = worker
-        .curve_point(case(), sweep("longitudinal", 0.01), 99)
-        .unwrap();
-    assert!(get(&end, &["value"]).as_f64().unwrap() > 0.9);
-    let mut calc = Calculator::new();
-    calc.update(case(), sweep("longitudinal", 0.01)).unwrap();
-    calc.set_exact_map(get(&out, &["map"])).unwrap();
-    let c = canvas(480, 360);
-    calc.draw_exact_map(c.clone(), false, 1.0).unwrap();
-    assert!(distinct_colours(&c) > 5);
-    assert!(calc.exact_element_at(0.0, 0.0).unwrap().is_object());
-    assert!(
-        calc.set_exact_map(js_sys::Object::new().into()).is_err(),
-        "a malformed map is refused"
-    );
-}
-
-/// Browser timing of the exact theory, 40 x 40, both schemes (printed,
-/// never asserted).
+/// Browser timing of the exact theory, 40 x 40, both schemes.
 #[wasm_bindgen_test]
 fn timing_exact_in_the_browser() {
     use railcontact::exact::{ExactOptions, ExactScheme, ExactSolver};
-    let p = timing_case();
-    let input = p.exact_input(p.creepage);
+    let (reps, n) = if FULL { (7, 40) } else { (1, 12) };
+    let p = timing_problem();
     for scheme in [ExactScheme::SecondOrder, ExactScheme::FirstOrder] {
         let options = ExactOptions {
-            n: 40,
+            n,
             scheme,
             ..ExactOptions::default()
         };
         let mut times = Vec::new();
         let mut sweeps = 0;
-        for _ in 0..7 {
+        for _ in 0..reps {
             let mut solver = ExactSolver::new();
             let t0 = now();
-            sweeps = solver.solve(&input, &options).unwrap().iterations;
+            sweeps = solver
+                .solve(p.contact(), p.creepage(), &options)
+                .unwrap()
+                .iterations;
             times.push(now() - t0);
         }
-        web_sys::console::log_1(
-            &format!(
-                "wasm timing: exact theory 40x40 {scheme:?} {:.1} ms (median of 7, kernel build included, {sweeps} sweeps)",
-                median(times)
-            )
-            .into(),
-        );
+        log(&format!(
+            "wasm timing{}: exact theory {n}x{n} {scheme:?} {:.1} ms (median of {reps}, kernel build included, {sweeps} sweeps)",
+            if FULL { "" } else { " (debug build, token size: run make bench)" },
+            median(times)
+        ));
     }
 }

@@ -139,7 +139,8 @@ impl ContactInput {
     /// description the case used (the lateral input of each).
     fn rename_ratio_error(&self, e: InputError) -> InputError {
         let field = match self {
-            ContactInput::SemiAxes(_) | ContactInput::Shape(_) => return e,
+            ContactInput::SemiAxes(_) => return e,
+            ContactInput::Shape(_) => limits::B_OVER_A.field,
             ContactInput::Curvatures(_) => limits::CURVATURE_B.field,
             ContactInput::Radii(_) => limits::RAIL_TRANSVERSE_RADIUS.field,
         };
@@ -148,6 +149,7 @@ impl ContactInput {
                 let value = match self {
                     ContactInput::Curvatures(c) => c.b,
                     ContactInput::Radii(r) => r.rail_transverse.unwrap_or(f64::INFINITY),
+                    ContactInput::Shape(sh) => sh.b_over_a,
                     _ => f64::NAN,
                 };
                 InputError::OutOfRange {

@@ -231,7 +231,7 @@ pub enum KinematicsInput {
 /// syntax errors, missing or unknown fields and wrong types.
 pub fn parse_case(json: &str) -> Result<Case, InputError> {
     let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         // serde_path_to_error writes `.` for the top level and `?` for a
         // segment it could not name (a text cut off where a key belongs):
         // the error is then one of the enclosing object, or of the case.
@@ -249,6 +249,44 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
             field: field.into(),
             message: e.into_inner().to_string().into(),
         }
-    })
+    })?;
+    let invalid = |field: String, message: String| InputError::Invalid {
+        field: field.into(),
+        message: message.into(),
+    };
+    de.end()
+        .map_err(|e| invalid("case".into(), e.to_string()))?;
+    // serde reads a struct from an array too (its fields in order); the
+    // schema has no arrays, and an error about `material.shear_modulus`
+    // would name a field the case does not write.
+    let value: serde_json::Value =
+        serde_json::from_str(json).map_err(|e| invalid("case".into(), e.to_string()))?;
+    if let Some(path) = first_array(&value, "") {
+        return Err(invalid(
+            path,
+            "expected an object or a number, found an array".into(),
+        ));
+    }
+    Ok(case)
+}
+
+/// The dotted path of the first array in a JSON value.
+fn first_array(v: &serde_json::Value, path: &str) -> Option<String> {
+    match v {
+        serde_json::Value::Array(_) => Some(if path.is_empty() {
+            "case".into()
+        } else {
+            path.into()
+        }),
+        serde_json::Value::Object(m) => m.iter().find_map(|(k, x)| {
+            let p = if path.is_empty() {
+                k.clone()
+            } else {
+                format!("{path}.{k}")
+            };
+            first_array(x, &p)
+        }),
+        _ => None,
+    }
 }
 

@@ -353,7 +353,9 @@
 //! assert!(r.fy.abs() < 1e-9 * r.fx.abs());
 //! ```
 
+mod grid;
 mod influence;
+mod nested;
 mod solver;
 
 use crate::contact::Contact;
@@ -480,15 +482,6 @@ impl ExactResult {
     }
 }
 
-/// What the geometry arrays were built for.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct GeometryKey {
-    n: usize,
-    a: f64,
-    b: f64,
-    normal_load: f64,
-}
-
 /// Reusable workspace of the exact solver: the kernel (cached per
 /// (n, b/a, nu)), the grid geometry (per (n, a, b, N)) and the element
 /// map of the last solve. A second solve with the same grid, ellipse and
@@ -498,7 +491,7 @@ pub struct ExactSolver {
     kernel: RollingKernel,
     /// Workspace of the coarse grid n/2 for the warm start (nested).
     coarse: Option<Box<ExactSolver>>,
-    key: Option<GeometryKey>,
+    key: Option<grid::GeometryKey>,
     n: usize,
     a: f64,
     b: f64,
@@ -530,92 +523,6 @@ impl ExactSolver {
     /// An empty workspace; buffers grow on the first solve.
     pub fn new() -> Self {
         Self::default()
-    }
-
-    /// Builds the grid geometry and pressure when n, the ellipse or the
-    /// load changed.
-    fn prepare(&mut self, contact: &Contact, n: usize) {
-        let key = GeometryKey {
-            n,
-            a: contact.a(),
-            b: contact.b(),
-            normal_load: contact.normal_load(),
-        };
-        if self.key == Some(key) {
-            return;
-        }
-        let (a, b) = (contact.a(), contact.b());
-        let (dx, dy) = (2.0 * a / n as f64, 2.0 * b / n as f64);
-        let nn = n * n;
-        for v in [
-            &mut self.grid_pressure,
-            &mut self.w0x,
-            &mut self.w0y,
-            &mut self.wx,
-            &mut self.wy,
-            &mut self.bound,
-            &mut self.qx,
-            &mut self.qy,
-            &mut self.gsx,
-            &mut self.gsy,
-        ] {
-            v.clear();
-            v.resize(nn, 0.0);
-        }
-        self.gslip.clear();
-        self.gslip.resize(nn, 0);
-        self.grid_index.clear();
-        self.grid_index.resize(nn, u32::MAX);
-        self.lo.clear();
-        self.hi.clear();
-        self.map.reset("exact", n, n, a, b);
-        let p0 = contact.max_pressure();
-        let mut load = 0.0;
-        for jy in 0..n {
-            // Centres in units of the semi-axes, exactly antisymmetric.
-            let ty = ((2 * jy + 1) as f64 - n as f64) / n as f64;
-            let (mut lo, mut hi) = (n, 0);
-            for ix in 0..n {
-                let tx = (n as f64 - (2 * ix + 1) as f64) / n as f64;
-                let h = 1.0 - tx * tx - ty * ty;
-                if h > 0.0 {
-                    lo = lo.min(ix);
-                    hi = hi.max(ix + 1);
-                    let p = p0 * h.sqrt();
-                    let e = jy * n + ix;
-                    self.grid_pressure[e] = p;
-                    self.grid_index[e] = self.map.len() as u32;
-                    self.map.push_element(a * tx, b * ty, dx, dy, p);
-                    load += p * dx * dy;
-                }
-            }
-            if lo >= hi {
-                lo = 0;
-                hi = 0;
-            }
-            self.lo.push(lo);
-            self.hi.push(hi);
-        }
-        // Scale so that the element pressures carry N exactly.
-        let scale = if load > 0.0 {
-            contact.normal_load() / load
-        } else {
-            1.0
-        };
-        for p in self
-            .grid_pressure
-            .iter_mut()
-            .chain(self.map.pressure.iter_mut())
-        {
-            *p *= scale;
-        }
-        self.map.peak_pressure = p0 * scale;
-        self.n = n;
-        self.a = a;
-        self.b = b;
-        self.dx = dx;
-        self.dy = dy;
-        self.key = Some(key);
     }
 
     /// Solves one steady rolling case; the map stays in the workspace.
@@ -779,67 +686,6 @@ impl ExactSolver {
                 f64::MAX
             },
             converged,
-        }
-    }
-
-    /// Nested iteration: solves the same case on the n/2 grid (itself
-    /// warm-started the same way) to the tolerance
-    /// max(tolerance, [`NESTED_TOLERANCE`]) and takes its tractions and
-    /// slip flags as the start: the tractions of the coarse element that
-    /// holds each fine centre, scaled back onto the fine bound where they
-    /// exceed it. The start only changes how many sweeps the fine grid
-    /// needs, not what it converges to.
-    /// The kernel and the iteration's view of the grid arrays.
-    fn grid(&mut self) -> (&RollingKernel, solver::Grid<'_>) {
-        let grid = solver::Grid {
-            n: self.n,
-            lo: &self.lo,
-            hi: &self.hi,
-            wx: &self.wx,
-            wy: &self.wy,
-            bound: &self.bound,
-            qx: &mut self.qx,
-            qy: &mut self.qy,
-            sx: &mut self.gsx,
-            sy: &mut self.gsy,
-            slip: &mut self.gslip,
-        };
-        (&self.kernel, grid)
-    }
-
-    fn warm_start_from_coarse(
-        &mut self,
-        contact: &Contact,
-        creepage: &Creepage,
-        options: &ExactOptions,
-    ) {
-        let n = self.n;
-        let nc = n / 2;
-        let coarse_options = ExactOptions {
-            n: nc,
-            tolerance: options.tolerance.max(NESTED_TOLERANCE),
-            scheme: ExactScheme::FirstOrder,
-            ..*options
-        };
-        let coarse = self.coarse.get_or_insert_with(Box::default);
-        coarse.solve_valid(contact, creepage, &coarse_options);
-        let (a, b) = (self.a, self.b);
-        let (dxc, dyc) = (coarse.dx, coarse.dy);
-        for jy in 0..n {
-            let y = -b + (jy as f64 + 0.5) * self.dy;
-            let jc = (((y + b) / dyc).floor().max(0.0) as usize).min(nc - 1);
-            for ix in self.lo[jy]..self.hi[jy] {
-                let x = a - (ix as f64 + 0.5) * self.dx;
-                let ic = (((a - x) / dxc).floor().max(0.0) as usize).min(nc - 1);
-                let (e, ec) = (jy * n + ix, jc * nc + ic);
-                let (qx, qy) = (coarse.qx[ec], coarse.qy[ec]);
-                let q2 = qx * qx + qy * qy;
-                let g = self.bound[e];
-                let f = if q2 > g * g { g / q2.sqrt() } else { 1.0 };
-                self.qx[e] = f * qx;
-                self.qy[e] = f * qy;
-                self.gslip[e] = coarse.gslip[ec];
-            }
         }
     }
 

@@ -6,7 +6,7 @@
 //! which forces a layout per label. Nothing here measures text: labels are
 //! anchored (centre, right, ...) and the canvas or SVG aligns them.
 
-use super::ellipse::Palette;
+use super::style::Palette;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -2,19 +2,11 @@
 //! legend and the operating point.
 
 use crate::plot::axes::{draw_axes, draw_legend};
-use crate::plot::ellipse::Palette;
+use crate::plot::style::{series_colour, Palette};
 use crate::plot::ChartFrame;
 use crate::sweep::Curves;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-/// Colour of a model's curve, by its key (Okabe & Ito's colour-blind safe
-/// set, then two more).
-pub fn series_colour(name: &str) -> RGBColor {
-    crate::model::model(name)
-        .and_then(|m| m.colour)
-        .map_or(RGBColor(120, 120, 120), |c| RGBColor(c.0, c.1, c.2))
-}
 
 /// How to draw the curves.
 pub struct CurveStyle<'a> {

@@ -1,63 +1,10 @@
 //! The contact ellipse drawn to scale, rolling direction marked.
 
+use super::axes::draw_axes;
+use super::style::Palette;
 use crate::hertz::ContactEllipse;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-/// Colours of a drawing (light or dark page).
-#[derive(Debug, Clone, Copy)]
-pub struct Palette {
-    /// Background.
-    pub background: RGBColor,
-    /// Axes, labels and outlines.
-    pub foreground: RGBColor,
-    /// The filled contact area.
-    pub accent: RGBColor,
-    /// Backing-store pixels per CSS pixel (the page's devicePixelRatio; 1
-    /// for SVG): fonts, margins and strokes are multiplied by it so that a
-    /// sharp canvas keeps its proportions.
-    pub scale: f64,
-}
-
-impl Palette {
-    /// For a light page.
-    pub const LIGHT: Palette = Palette {
-        background: RGBColor(255, 255, 255),
-        foreground: RGBColor(30, 30, 30),
-        accent: RGBColor(70, 130, 180),
-        scale: 1.0,
-    };
-    /// For a dark page.
-    pub const DARK: Palette = Palette {
-        background: RGBColor(24, 26, 30),
-        foreground: RGBColor(225, 225, 225),
-        accent: RGBColor(100, 160, 220),
-        scale: 1.0,
-    };
-
-    /// The same colours at `scale` backing pixels per CSS pixel (clamped
-    /// to 0.5..=4).
-    pub fn scaled(self, scale: f64) -> Palette {
-        let scale = if scale.is_finite() {
-            scale.clamp(0.5, 4.0)
-        } else {
-            1.0
-        };
-        Palette { scale, ..self }
-    }
-
-    /// `css` CSS pixels in backing-store pixels.
-    pub fn px(&self, css: f64) -> u32 {
-        (css * self.scale).round().max(1.0) as u32
-    }
-
-    /// A font of `css` CSS pixels in the foreground colour.
-    pub fn font(&self, css: f64) -> TextStyle<'static> {
-        ("sans-serif", css * self.scale)
-            .into_font()
-            .color(&self.foreground)
-    }
-}
 
 /// Draws `ellipse` to scale on `area` (axes in mm), with the rolling
 /// direction and the leading edge (x = +a) marked.
@@ -81,7 +28,7 @@ pub fn draw_contact_ellipse<DB: DrawingBackend>(
         .margin_left(palette.px(46.0))
         .margin_bottom(palette.px(38.0))
         .build_cartesian_2d(-half_x..half_x, -half_y..half_y)?;
-    crate::plot::axes::draw_axes(area, &chart, "x [mm] (rolling)", "y [mm]", false, palette)?;
+    draw_axes(area, &chart, "x [mm] (rolling)", "y [mm]", false, palette)?;
     let mut chart = chart;
     let outline: Vec<(f64, f64)> = (0..=120)
         .map(|i| {

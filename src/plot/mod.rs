@@ -8,6 +8,7 @@ pub mod axes;
 pub mod curves;
 pub mod ellipse;
 pub mod slipmap;
+pub mod style;
 
 /// Where a chart's plot area landed, so that the page can map a pointer
 /// position back to data for its hover read-out (pixels in the backend's

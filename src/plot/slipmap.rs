@@ -3,7 +3,7 @@
 //! with the rolling direction, the leading edge (x = +a) and the slip
 //! fraction marked.
 
-use super::ellipse::Palette;
+use super::style::Palette;
 use super::ChartFrame;
 use crate::map::ElementMap;
 use crate::model::model;
@@ -48,7 +48,7 @@ fn element_colour(palette: &Palette, slipping: bool, traction_ratio: f64) -> RGB
 /// use railcontact::fastsim::{FastsimOptions, FastsimSolver};
 /// use railcontact::hertz::ContactEllipse;
 /// use railcontact::material::Material;
-/// use railcontact::plot::{ellipse::Palette, slipmap::draw_slip_map};
+/// use railcontact::plot::{slipmap::draw_slip_map, style::Palette};
 ///
 /// let m = Material::from_shear(8.2e10, 0.25).unwrap();
 /// let contact = Contact::new(m, ContactEllipse::new(0.006, 0.006).unwrap(), 1e5, 0.3).unwrap();

@@ -9,7 +9,7 @@ use crate::error::InputError;
 use crate::exact::ExactSolver;
 use crate::fastsim::FastsimSolver;
 use crate::map::ElementMap;
-use crate::plot::ellipse::Palette;
+use crate::plot::style::Palette;
 use crate::plot::slipmap::draw_slip_map;
 use crate::sweep::{curves, SweepSpec};
 use plotters::prelude::*;

@@ -12,8 +12,9 @@ use crate::fastsim::FastsimSolver;
 use crate::map::ElementMap;
 use crate::model::MODELS;
 use crate::page;
-use crate::plot::curves::{draw_saturation_curves, series_colour, CurveStyle};
-use crate::plot::ellipse::{draw_contact_ellipse, Palette};
+use crate::plot::curves::{draw_saturation_curves, CurveStyle};
+use crate::plot::ellipse::draw_contact_ellipse;
+use crate::plot::style::{series_colour, Palette};
 use crate::plot::slipmap::draw_slip_map;
 use crate::plot::ChartFrame;
 use crate::sweep::{curve_value, curves, Curves, SweepDirection, SweepSpec};
@@ -310,7 +311,13 @@ impl Calculator {
             })
         })?;
         let text = serde_json::to_string(&c).map_err(other_error)?;
-        let problem = parse_case(&text).and_then(|c| c.resolve()).map_err(err)?;
+        let mut parsed = parse_case(&text).map_err(err)?;
+        // The exact theory is the worker's job: its section is validated
+        // here but not solved (that would block the page for seconds).
+        if let Some(o) = parsed.exact.take() {
+            o.validated().map_err(err)?;
+        }
+        let problem = parsed.resolve().map_err(err)?;
         let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
         let report = problem
             .evaluate_with(&mut self.map_solver)

@@ -23,7 +23,7 @@ pub use calculator::Calculator;
 pub use exact_worker::ExactWorker;
 
 use crate::error::InputError;
-use crate::plot::ellipse::Palette;
+use crate::plot::style::Palette;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
