@@ -40,7 +40,10 @@ fn bench(c: &mut Criterion) {
             let mut s = ExactSolver::new();
             s.solve(&i, &w, &o).unwrap();
             g.bench_function(format!("solve_{n}x{n}_partial_slip_{name}"), |b| {
-                b.iter(|| s.solve(black_box(&i), black_box(&w), black_box(&o)).unwrap())
+                b.iter(|| {
+                    s.solve(black_box(&i), black_box(&w), black_box(&o))
+                        .unwrap()
+                })
             });
         }
     }

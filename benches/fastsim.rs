@@ -40,7 +40,10 @@ fn bench(c: &mut Criterion) {
     s.solve(&i, &w, &o).unwrap();
     g.throughput(Throughput::Elements(10_000));
     g.bench_function("solve_100x100_partial_slip", |b| {
-        b.iter(|| s.solve(black_box(&i), black_box(&w), black_box(&o)).unwrap())
+        b.iter(|| {
+            s.solve(black_box(&i), black_box(&w), black_box(&o))
+                .unwrap()
+        })
     });
 
     let o40 = FastsimOptions {

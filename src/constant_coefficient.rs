@@ -40,8 +40,8 @@
 //! assert!(r.in_adhesion && (r.adhesion_demand - 0.06728).abs() < 1e-12);
 //! ```
 
-use crate::creepage::{Creepage, LeftRight, WheelsetCreepages};
 use crate::contact::Contact;
+use crate::creepage::{Creepage, LeftRight, WheelsetCreepages};
 use crate::error::InputError;
 use crate::limits;
 use crate::linear::CreepForces;

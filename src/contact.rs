@@ -21,7 +21,6 @@ use crate::kalker::{kalker_coefficients_with, KalkerCoefficients, KalkerMethod};
 use crate::limits;
 use crate::material::Material;
 use serde::Serialize;
-use std::f64::consts::PI;
 
 /// The linear-theory stiffnesses of a contact: G c^2 c11, G c^2 c22,
 /// G c^3 c23 and G c^4 c33 (Kalker 1990; Handbook eq. 4.12), so that
@@ -97,6 +96,17 @@ fn kalker_range_error(ellipse: &ContactEllipse, method: KalkerMethod) -> InputEr
     }
 }
 
+/// A material and an ellipse built field by field, checked again.
+fn checked(
+    material: Material,
+    ellipse: ContactEllipse,
+) -> Result<(Material, ContactEllipse), InputError> {
+    Ok((
+        Material::from_shear(material.shear_modulus, material.poisson_ratio)?,
+        ContactEllipse::new(ellipse.a, ellipse.b)?,
+    ))
+}
+
 impl Contact {
     /// The contact with Kalker's coefficients from his table (interpolated
     /// in b/a and nu, [`crate::kalker`]).
@@ -111,7 +121,13 @@ impl Contact {
         normal_load: f64,
         friction: f64,
     ) -> Result<Contact, InputError> {
-        Contact::with_method(material, ellipse, normal_load, friction, KalkerMethod::Table)
+        Contact::with_method(
+            material,
+            ellipse,
+            normal_load,
+            friction,
+            KalkerMethod::Table,
+        )
     }
 
     /// As [`Contact::new`], with the coefficients from `method`.
@@ -127,8 +143,7 @@ impl Contact {
         friction: f64,
         method: KalkerMethod,
     ) -> Result<Contact, InputError> {
-        let material = Material::from_shear(material.shear_modulus, material.poisson_ratio)?;
-        let ellipse = ContactEllipse::new(ellipse.a, ellipse.b)?;
+        let (material, ellipse) = checked(material, ellipse)?;
         let ratio = ellipse.b_over_a();
         let kalker = kalker_coefficients_with(ratio, material.poisson_ratio, method)
             .map_err(|_| kalker_range_error(&ellipse, method))?;
@@ -148,8 +163,7 @@ impl Contact {
         normal_load: f64,
         friction: f64,
     ) -> Result<Contact, InputError> {
-        let material = Material::from_shear(material.shear_modulus, material.poisson_ratio)?;
-        let ellipse = ContactEllipse::new(ellipse.a, ellipse.b)?;
+        let (material, ellipse) = checked(material, ellipse)?;
         let kalker = KalkerCoefficients {
             c11: check_coefficient("kalker.c11", kalker.c11, true)?,
             c22: check_coefficient("kalker.c22", kalker.c22, true)?,
@@ -234,12 +248,12 @@ impl Contact {
     /// Hertz maximum pressure p0 = 3 N / (2 pi a b) \[Pa\] (seed 001, eq. 1;
     /// Johnson 1985, eq. 4.37).
     pub fn max_pressure(&self) -> f64 {
-        1.5 * self.normal_load / (PI * self.ellipse.a * self.ellipse.b)
+        self.ellipse.max_pressure(self.normal_load)
     }
 
     /// Mean pressure N / (pi a b) \[Pa\].
     pub fn mean_pressure(&self) -> f64 {
-        self.normal_load / (PI * self.ellipse.a * self.ellipse.b)
+        self.ellipse.mean_pressure(self.normal_load)
     }
 
     /// The linear-theory stiffnesses G c^2 c11, G c^2 c22, G c^3 c23,
@@ -291,6 +305,7 @@ mod tests {
         let k = c.kalker();
         assert!((s.k11 - 8e10 * cc * cc * k.c11).abs() <= 1e-9 * s.k11);
         assert!((s.k33 - 8e10 * cc.powi(4) * k.c33).abs() <= 1e-9 * s.k33);
-        assert!((c.max_pressure() - 1.5 * 1e5 / (PI * 0.008 * 0.004)).abs() < 1e-3);
+        let p0 = 1.5 * 1e5 / (std::f64::consts::PI * 0.008 * 0.004);
+        assert!((c.max_pressure() - p0).abs() < 1e-3);
     }
 }

@@ -510,8 +510,10 @@ fn check_wheelset(k: &WheelsetKinematics) -> Result<Checked, InputError> {
             ]
         }
         (None, Some(cone)) => [cone, cone],
-        (None, None) => [Term::new(0.0, &WHEELSET_CONTACT_ANGLE_LEFT, 0.0),
-            Term::new(0.0, &WHEELSET_CONTACT_ANGLE_RIGHT, 0.0)],
+        (None, None) => [
+            Term::new(0.0, &WHEELSET_CONTACT_ANGLE_LEFT, 0.0),
+            Term::new(0.0, &WHEELSET_CONTACT_ANGLE_RIGHT, 0.0),
+        ],
     };
     if let Some(c) = k.contact_c {
         WHEELSET_CONTACT_C_LEFT.check(c.left)?;
@@ -550,10 +552,29 @@ fn wheelset_creepages(
     let yaw = |value| Term::new(value, &WHEELSET_YAW_RATE, s.yaw_rate);
     // Absolute yaw rate over V: psi'/V + 1/R (track frame turns at V/R).
     let yaw_per_m = s.yaw_rate / s.v + curvature;
+    // The formulas of the allowed texts, per wheel (left, right).
     let (xi_text, phi_text) = if curve_radius.is_some() {
-        ("-dr / r0 -+ l0 (psi'/V + 1/R)", "-+sin(gamma) / r0 + cos(gamma) (psi'/V + 1/R)")
+        (
+            [
+                "xi_L = -dr_L / r0 - l0 (psi'/V + 1/R)",
+                "xi_R = -dr_R / r0 + l0 (psi'/V + 1/R)",
+            ],
+            [
+                "phi_L = -sin(gamma_L) / r0 + cos(gamma_L) (psi'/V + 1/R)",
+                "phi_R = sin(gamma_R) / r0 + cos(gamma_R) (psi'/V + 1/R)",
+            ],
+        )
     } else {
-        ("-dr / r0 -+ l0 psi'/V", "-+sin(gamma) / r0 + cos(gamma) psi'/V")
+        (
+            [
+                "xi_L = -dr_L / r0 - l0 psi'/V",
+                "xi_R = -dr_R / r0 + l0 psi'/V",
+            ],
+            [
+                "phi_L = -sin(gamma_L) / r0 + cos(gamma_L) psi'/V",
+                "phi_R = sin(gamma_R) / r0 + cos(gamma_R) psi'/V",
+            ],
+        )
     };
     let eta0 = s.eta0;
     let eta_text = match k.lateral_family {
@@ -565,7 +586,10 @@ fn wheelset_creepages(
         let (dr, g) = (s.dr[side], s.gamma[side]);
         // Longitudinal (module docs; seed 000 eqs. 4.14, 4.17), curve term -+l0/R.
         let xi_terms = [
-            Term { value: -dr.value / s.r0, ..dr },
+            Term {
+                value: -dr.value / s.r0,
+                ..dr
+            },
             yaw(-sign * s.l0 * s.yaw_rate / s.v),
             curve(-sign * s.l0 * curvature),
         ];
@@ -578,7 +602,10 @@ fn wheelset_creepages(
         // Spin (seed 000 eq. 4.16; seed 003 eqs. 7-8 at t = 0).
         let (sin, cos) = g.value.sin_cos();
         let phi_terms = [
-            Term { value: -sign * sin / s.r0, ..g },
+            Term {
+                value: -sign * sin / s.r0,
+                ..g
+            },
             yaw(cos * s.yaw_rate / s.v),
             curve(cos * curvature),
         ];
@@ -587,7 +614,7 @@ fn wheelset_creepages(
             longitudinal: computed(
                 &LONGITUDINAL_CREEPAGE,
                 &format!("{name} longitudinal creepage"),
-                &format!("xi = {xi_text}"),
+                xi_text[side],
                 xi,
                 &xi_terms,
             )?,
@@ -601,7 +628,7 @@ fn wheelset_creepages(
             spin: computed(
                 &SPIN_CREEPAGE,
                 &format!("{name} spin"),
-                &format!("phi = {phi_text}"),
+                phi_text[side],
                 phi,
                 &phi_terms,
             )?,
@@ -838,12 +865,13 @@ pub fn creepage_from_wheel_speeds(
             longitudinal: computed(
                 &LONGITUDINAL_CREEPAGE,
                 &format!("{name} longitudinal creepage"),
-                "xi = (V -+ l0 psi' - omega r) / V",
+                if sign > 0.0 {
+                    "xi_L = (V - l0 psi' - omega_L r_L) / V"
+                } else {
+                    "xi_R = (V + l0 psi' - omega_R r_R) / V"
+                },
                 xi,
-                &[
-                    Term::new(-w * r / v, omega, w),
-                    yaw(-sign * l0 * pd / v),
-                ],
+                &[Term::new(-w * r / v, omega, w), yaw(-sign * l0 * pd / v)],
             )?,
             lateral: computed(
                 &LATERAL_CREEPAGE,
@@ -855,7 +883,11 @@ pub fn creepage_from_wheel_speeds(
             spin: computed(
                 &SPIN_CREEPAGE,
                 &format!("{name} spin"),
-                "phi = (-+omega sin(gamma) + psi' cos(gamma)) / V",
+                if sign > 0.0 {
+                    "phi_L = (-omega_L sin(gamma_L) + psi' cos(gamma_L)) / V"
+                } else {
+                    "phi_R = (omega_R sin(gamma_R) + psi' cos(gamma_R)) / V"
+                },
                 phi,
                 &[Term::new(-sign * w * sin / v, omega, w), yaw(pd * cos / v)],
             )?,

@@ -32,7 +32,6 @@ use crate::material::Material;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-
 /// A contact ellipse: semi-axis `a` along the rolling direction x and `b`
 /// laterally along y.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -465,7 +464,11 @@ pub fn hertz_ellipse_from_shape(
     // At the ends of its range (b/a = 0.01 or 100) the ratio must read back
     // within it from the semi-axes (b / a), not an ulp outside.
     for _ in 0..4 {
-        let ratio = if q <= 1.0 { minor / major } else { major / minor };
+        let ratio = if q <= 1.0 {
+            minor / major
+        } else {
+            major / minor
+        };
         if limits::B_OVER_A.contains(ratio) {
             break;
         }

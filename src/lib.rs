@@ -51,26 +51,44 @@
 //! assert!(report.fastsim.f_over_mu_n < 1.0);
 //! ```
 //!
+//! ## Architecture: validate once, one source of truth
+//!
+//! A [`case::Case`] (what the user wrote, [`case::schema`]) resolves once
+//! into a [`case::Problem`] ([`case::resolve`]), whose
+//! [`contact::Contact`] is made by one checked constructor; from there
+//! every model takes valid types and cannot fail on them. Every range,
+//! default, unit and label is written once, in [`limits`]; every model's
+//! key, label, source and colour once, in [`model`]; every grid method
+//! fills one [`map::ElementMap`]. The CLI, the page and the JS API for
+//! documentation pages all go through these, so the same case gives the
+//! same report through every face.
+//!
 //! ## Modules
 //!
 //! | module | physical idea |
 //! |---|---|
+//! | [`limits`] | the one table of input ranges, defaults, units, labels |
+//! | [`error`] | typed input errors naming the field as the case writes it |
 //! | [`material`] | elastic constants G, E, nu |
 //! | [`elliptic`] | complete elliptic integrals K, E, D (Carlson) |
 //! | [`hertz`] | the normal problem: contact ellipse and pressure |
-//! | [`surface`] | surface stresses under full sliding (seed 001) |
 //! | [`kalker`] | creepage coefficients c11, c22, c23, c33 |
+//! | [`contact`] | the validated contact: material, ellipse, coefficients, load, friction |
 //! | [`creepage`] | creepages at the contact centre; wheelset kinematics to creepages |
+//! | [`model`] | the model registry: key, label, source, colour |
 //! | [`linear`] | Kalker's linear theory |
-//! | [`constant_coefficient`] | constant creep coefficients with the Coulomb limit (seeds 002/004) |
-//! | [`power`] | friction power and specific friction power (seed 003) |
 //! | [`laws`] | creep-force saturation laws (Vermeulen-Johnson, Shen-Hedrick-Elkins, exponential, tanh, arctan, Polach 2000 and 2005) |
-//! | [`fastsim`] | Kalker's FASTSIM (simplified theory): totals and element map |
-//! | [`exact`] | Kalker's exact theory of steady rolling (as CONTACT): influence coefficients, Gauss-Seidel solver, element map |
-//! | [`case`] | the JSON case and report shared by CLI and page |
+//! | [`constant_coefficient`] | constant creep coefficients with the Coulomb limit (seeds 002/004) |
+//! | [`map`] | the element map every grid method fills |
+//! | [`fastsim`] | Kalker's FASTSIM (simplified theory): flexibilities, march, curves |
+//! | [`exact`] | Kalker's exact theory of steady rolling: grid, influence coefficients, nested start, solver |
+//! | [`surface`] | surface stresses under full sliding (seed 001) |
+//! | [`power`] | friction power and specific friction power (seed 003) |
+//! | [`case`] | the JSON case (schema), its validation (resolve) and the report |
 //! | [`sweep`] | saturation curves of every model along one creepage |
+//! | [`page`] | what the page shows: inputs, presets, display parsing, formatted outputs |
 //! | [`plot`] | drawings, generic over the plotters backend |
-//! | [`error`] | typed input errors |
+//! | `web` | the wasm exports: the page's calculator, the exact worker, the JS API (wasm32 only) |
 
 #![warn(missing_docs)]
 

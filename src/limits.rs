@@ -302,7 +302,12 @@ pub const FRICTION: Limit = shown(
 /// Rolling speed V [m/s] (the rail speed record is about 160 m/s).
 pub const SPEED: Limit = shown(
     with_default(
-        range(Limit::base("speed", "Rolling speed V", "V"), "m/s", 0.0, 200.0),
+        range(
+            Limit::base("speed", "Rolling speed V", "V"),
+            "m/s",
+            0.0,
+            200.0,
+        ),
         20.0,
     ),
     display("m/s", 1.0, 0.0, 160.0, 0.5),
@@ -355,7 +360,11 @@ pub const SPIN_CREEPAGE: Limit = shown(
 /// Semi-axis a along the rolling direction \[m\].
 pub const SEMI_AXIS_A: Limit = shown(
     range(
-        Limit::base("contact.semi_axes.a", "Semi-axis a (rolling direction)", "a"),
+        Limit::base(
+            "contact.semi_axes.a",
+            "Semi-axis a (rolling direction)",
+            "a",
+        ),
         "m",
         1e-6,
         1.0,
@@ -374,7 +383,11 @@ pub const SEMI_AXIS_B: Limit = shown(
 );
 /// Gap curvature A along x [1/m].
 pub const CURVATURE_A: Limit = range(
-    Limit::base("contact.curvatures.a", "Gap curvature A (rolling direction)", "A"),
+    Limit::base(
+        "contact.curvatures.a",
+        "Gap curvature A (rolling direction)",
+        "A",
+    ),
     "1/m",
     1e-3,
     1e4,
@@ -413,7 +426,11 @@ pub const RAIL_LONGITUDINAL_RADIUS: Limit = radius(
 /// The ratio b/a [-] of the shape description.
 pub const B_OVER_A: Limit = shown(
     range(
-        Limit::base("contact.shape.b_over_a", "b/a: lateral over rolling semi-axis", "b/a"),
+        Limit::base(
+            "contact.shape.b_over_a",
+            "b/a: lateral over rolling semi-axis",
+            "b/a",
+        ),
         "",
         0.01,
         100.0,
@@ -430,7 +447,11 @@ pub const B_OVER_A: Limit = shown(
 /// The curvature sum A + B [1/m] of the shape description.
 pub const CURVATURE_SUM: Limit = shown(
     range(
-        Limit::base("contact.shape.curvature_sum", "Curvature sum A + B", "A + B"),
+        Limit::base(
+            "contact.shape.curvature_sum",
+            "Curvature sum A + B",
+            "A + B",
+        ),
         "1/m",
         2e-3,
         2e4,
@@ -479,7 +500,11 @@ pub const EXACT_N: Limit = shown(
 /// Exact theory: largest number of Gauss-Seidel sweeps.
 pub const EXACT_MAX_ITERATIONS: Limit = integer(with_default(
     range(
-        Limit::base("exact.max_iterations", "Largest number of sweeps", "max_iterations"),
+        Limit::base(
+            "exact.max_iterations",
+            "Largest number of sweeps",
+            "max_iterations",
+        ),
         "",
         1.0,
         1e5,
@@ -1025,14 +1050,7 @@ pub const SEED003_LATERAL_VELOCITY: Limit = quantity(
     10.0,
 );
 /// Seed 003 eq. 2: axle spacing a_p \[m\].
-pub const AXLE_SPACING: Limit = quantity(
-    "axle_spacing",
-    "Axle spacing a_p",
-    "a_p",
-    "m",
-    0.5,
-    30.0,
-);
+pub const AXLE_SPACING: Limit = quantity("axle_spacing", "Axle spacing a_p", "a_p", "m", 0.5, 30.0);
 /// Seed 003 eq. 2: curve radius R \[m\] (unsigned geometry).
 pub const YAW_RANGE_CURVE_RADIUS: Limit =
     quantity("curve_radius", "Curve radius R", "R", "m", 10.0, 1e6);
@@ -1055,14 +1073,8 @@ pub const YAW_RANGE_SINE: Limit = quantity(
     1.0,
 );
 /// Planar lateral creepage eta0 [-] before the contact-angle family.
-pub const PLANAR_LATERAL_CREEPAGE: Limit = quantity(
-    "eta0",
-    "Planar lateral creepage η0",
-    "eta0",
-    "",
-    -1.0,
-    1.0,
-);
+pub const PLANAR_LATERAL_CREEPAGE: Limit =
+    quantity("eta0", "Planar lateral creepage η0", "eta0", "", -1.0, 1.0);
 /// Contact angle gamma \[rad\] of the lateral-family conversion.
 pub const CONTACT_ANGLE: Limit = quantity(
     "contact_angle",
@@ -1073,14 +1085,7 @@ pub const CONTACT_ANGLE: Limit = quantity(
     1.4,
 );
 /// Length L \[m\] that makes the spin dimensionless in seed 002's total.
-pub const SPIN_LENGTH: Limit = quantity(
-    "spin_length",
-    "Spin length L",
-    "L",
-    "m",
-    0.0,
-    1.0,
-);
+pub const SPIN_LENGTH: Limit = quantity("spin_length", "Spin length L", "L", "m", 0.0, 1.0);
 
 // ---- constant creep coefficients ----
 

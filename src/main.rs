@@ -14,9 +14,9 @@ mod cli {
     use railcontact::case::{evaluate_json, parse_case};
     use railcontact::exact::ExactSolver;
     use railcontact::fastsim::FastsimSolver;
-    use railcontact::plot::style::Palette;
     use railcontact::limits::SWEEP_POINTS;
     use railcontact::plot::slipmap::draw_slip_map;
+    use railcontact::plot::style::Palette;
     use railcontact::sweep::{saturation_curves, SweepDirection, SweepSpec};
     use std::io::Read;
     use std::process::ExitCode;

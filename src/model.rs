@@ -52,7 +52,13 @@ pub struct Model {
     pub kind: ModelKind,
 }
 
-const fn law(law: Law, key: &'static str, label: &'static str, source: &'static str, c: Rgb) -> Model {
+const fn law(
+    law: Law,
+    key: &'static str,
+    label: &'static str,
+    source: &'static str,
+    c: Rgb,
+) -> Model {
     Model {
         key,
         label,

@@ -380,7 +380,11 @@ pub fn set_input(case: &mut Value, field: &str, text: &str) -> Result<(), InputE
         .into(),
     })?;
     let v = l.check(v)?;
-    set_path(case, field, if l.integer { json!(v as u64) } else { json!(v) });
+    set_path(
+        case,
+        field,
+        if l.integer { json!(v as u64) } else { json!(v) },
+    );
     if field == limits::FASTSIM_NX.field {
         // One box sets the square grid.
         set_path(case, limits::FASTSIM_NY.field, json!(v as u64));
@@ -395,7 +399,11 @@ pub fn slider_text(field: &str, position: f64) -> Option<String> {
     if !position.is_finite() {
         return None;
     }
-    let v = if d.log { 10f64.powf(position) } else { position };
+    let v = if d.log {
+        10f64.powf(position)
+    } else {
+        position
+    };
     // Four significant digits for a log slider, the step's decimals else.
     let text = if d.log {
         format!("{:.3e}", v)
@@ -519,7 +527,10 @@ pub fn set_contact_mode(case: &mut Value, mode: &str) -> Result<(), InputError> 
 /// `youngs` or `shear`: how the case gives the modulus (Young's when it
 /// gives neither, the default steel).
 pub fn modulus_kind(case: &Value) -> &'static str {
-    if case["material"].get("shear_modulus").is_some_and(|v| !v.is_null()) {
+    if case["material"]
+        .get("shear_modulus")
+        .is_some_and(|v| !v.is_null())
+    {
         "shear"
     } else {
         "youngs"
@@ -636,7 +647,9 @@ pub fn kept_sections(case: &Value) -> Vec<String> {
     if let Some(e) = case.get("exact").filter(|e| e.is_object()) {
         let d = ExactOptions::default();
         let tol = e["tolerance"].as_f64().unwrap_or(d.tolerance);
-        let it = e["max_iterations"].as_u64().unwrap_or(d.max_iterations as u64);
+        let it = e["max_iterations"]
+            .as_u64()
+            .unwrap_or(d.max_iterations as u64);
         if tol != d.tolerance || it != d.max_iterations as u64 {
             notes.push(format!(
                 "exact-theory tolerance {tol:e} and at most {it} sweeps (exact)"
@@ -649,7 +662,10 @@ pub fn kept_sections(case: &Value) -> Vec<String> {
             "wheelset kinematics ({kind}): the creepages of both wheels are in the exported report (kinematics)"
         ));
     }
-    if case.get("constant_coefficient").is_some_and(|c| !c.is_null()) {
+    if case
+        .get("constant_coefficient")
+        .is_some_and(|c| !c.is_null())
+    {
         notes.push(
             "constant creep coefficients: their forces are in the exported report (constant_coefficient)"
                 .into(),
@@ -1160,7 +1176,11 @@ mod tests {
             ("normal_load", "0.3", 300.0),
         ] {
             set_input(&mut case, field, text).unwrap();
-            assert_eq!(get_path(&case, field).unwrap().as_f64(), Some(si), "{field}");
+            assert_eq!(
+                get_path(&case, field).unwrap().as_f64(),
+                Some(si),
+                "{field}"
+            );
             assert_eq!(display_text(&case, field).unwrap(), text);
         }
     }
@@ -1169,7 +1189,9 @@ mod tests {
     fn bad_texts_are_errors_naming_the_field_and_leave_the_case() {
         let mut case = preset_case(0).unwrap();
         let before = case.clone();
-        for text in ["NaN", "Infinity", "inf", "0x10", "1e308", "", "12 kN", "<b>", "1e"] {
+        for text in [
+            "NaN", "Infinity", "inf", "0x10", "1e308", "", "12 kN", "<b>", "1e",
+        ] {
             let e = set_input(&mut case, "normal_load", text).unwrap_err();
             assert_eq!(e.field(), "normal_load", "{text}");
             assert!(e.to_string().contains("1e7 N"), "{text}: {e}");
@@ -1199,10 +1221,18 @@ mod tests {
     #[test]
     fn contact_modes_keep_the_ellipse() {
         let mut case = preset_case(0).unwrap();
-        let a0 = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
+        let a0 = parse_case(&case.to_string())
+            .unwrap()
+            .evaluate()
+            .unwrap()
+            .contact;
         for mode in ["curvatures", "shape", "semi_axes"] {
             set_contact_mode(&mut case, mode).unwrap();
-            let a = parse_case(&case.to_string()).unwrap().evaluate().unwrap().contact;
+            let a = parse_case(&case.to_string())
+                .unwrap()
+                .evaluate()
+                .unwrap()
+                .contact;
             assert!((a.a / a0.a - 1.0).abs() < 1e-9, "{mode}");
         }
         set_contact_mode(&mut case, "radii").unwrap();
@@ -1247,8 +1277,14 @@ mod tests {
     fn sweep_spec_checks_its_range() {
         let s = sweep_spec("longitudinal", "10", 100).unwrap();
         assert_eq!(s["to"], 0.01);
-        assert_eq!(sweep_spec("spin", "0", 100).unwrap_err().field(), "sweep.to");
-        assert_eq!(sweep_spec("spin", "x", 100).unwrap_err().field(), "sweep.to");
+        assert_eq!(
+            sweep_spec("spin", "0", 100).unwrap_err().field(),
+            "sweep.to"
+        );
+        assert_eq!(
+            sweep_spec("spin", "x", 100).unwrap_err().field(),
+            "sweep.to"
+        );
         assert!(sweep_spec("bogus", "1", 100).is_err());
     }
 }

@@ -91,7 +91,11 @@ pub fn friction_power(
 /// assert!((pafs - paf / (std::f64::consts::PI * 0.2)).abs() < 1e-12 * paf);
 /// assert!(railcontact::power::friction_power_dimensionless(&c, 1.0, 0.0).is_none());
 /// ```
-pub fn friction_power_dimensionless(contact: &Contact, power: f64, speed: f64) -> Option<(f64, f64)> {
+pub fn friction_power_dimensionless(
+    contact: &Contact,
+    power: f64,
+    speed: f64,
+) -> Option<(f64, f64)> {
     if !(speed > 0.0 && speed.is_finite() && power.is_finite()) {
         return None;
     }

@@ -88,7 +88,9 @@ fn measured_coefficients_with(
     };
     let gc2 = G * c * c;
     let mut solve = |xi, eta, phi| {
-        let r = s.solve(&ellipse(a, b, nu), &creep(xi, eta, phi), &o).unwrap();
+        let r = s
+            .solve(&ellipse(a, b, nu), &creep(xi, eta, phi), &o)
+            .unwrap();
         assert!(r.converged, "{r:?}");
         assert_eq!(r.slip_fraction, 0.0, "linear theory: no slip");
         r
@@ -360,7 +362,9 @@ fn forces_are_odd_in_the_creepage_and_mirror_in_y() {
 fn pure_longitudinal_creepage_gives_no_lateral_force() {
     let mut s = ExactSolver::new();
     for xi in [1e-4, 1e-3, 3e-3] {
-        let r = s.solve(&circle(), &creep(xi, 0.0, 0.0), &opts(30, 1e-10)).unwrap();
+        let r = s
+            .solve(&circle(), &creep(xi, 0.0, 0.0), &opts(30, 1e-10))
+            .unwrap();
         assert!(r.fy.abs() < 1e-7 * r.fx.abs(), "{r:?}");
         assert!(r.mz.abs() < 1e-7 * r.fx.abs() * 0.006, "{r:?}");
     }
@@ -423,7 +427,9 @@ fn slip_starts_at_the_trailing_edge() {
 #[test]
 fn map_sums_to_the_totals() {
     let mut s = ExactSolver::new();
-    let r = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(20, 1e-8)).unwrap();
+    let r = s
+        .solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(20, 1e-8))
+        .unwrap();
     let m = s.map();
     let da = m.dx[0] * m.dy[0];
     let fx: f64 = m.px.iter().sum::<f64>() * da;
@@ -503,7 +509,9 @@ fn zero_creepage_gives_zero_forces() {
 fn tiny_friction_and_range_end_loads_are_finite() {
     let mut s = ExactSolver::new();
     let tiny = contact(0.006, 0.006, 0.28, N, 1e-3);
-    let r = s.solve(&tiny, &creep(1e-3, 0.0, 0.0), &opts(16, 1e-9)).unwrap();
+    let r = s
+        .solve(&tiny, &creep(1e-3, 0.0, 0.0), &opts(16, 1e-9))
+        .unwrap();
     assert!(r.converged && r.slip_fraction == 1.0);
     assert!(rel(-r.fx, 1e-3 * N) < 2e-3, "{r:?}");
     for load in [1e-3, 1e7] {
@@ -521,7 +529,8 @@ fn tiny_friction_and_range_end_loads_are_finite() {
 fn non_converged_solve_is_reported_not_hidden() {
     let r = ExactSolver::new()
         .solve(
-            &circle(), &creep(1e-3, 5e-4, 0.3),
+            &circle(),
+            &creep(1e-3, 5e-4, 0.3),
             &ExactOptions {
                 n: 30,
                 max_iterations: 3,
@@ -575,7 +584,9 @@ fn bad_input_names_the_field() {
 #[test]
 fn partial_slip_lies_below_linear_theory() {
     let mut s = ExactSolver::new();
-    let r: ExactResult = s.solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(40, 1e-8)).unwrap();
+    let r: ExactResult = s
+        .solve(&circle(), &creep(1e-3, 5e-4, 0.3), &opts(40, 1e-8))
+        .unwrap();
     let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
     let c = 0.006;
     let fx_lin = -G * c * c * k.c11 * 1e-3;
@@ -659,7 +670,8 @@ fn print_partial_slip() {
 #[ignore]
 fn print_slip_pattern() {
     let mut s = ExactSolver::new();
-    s.solve(&circle(), &creep(1e-3, 0.0, 0.0), &opts(30, 1e-9)).unwrap();
+    s.solve(&circle(), &creep(1e-3, 0.0, 0.0), &opts(30, 1e-9))
+        .unwrap();
     let m = s.map();
     let mut k = 0;
     while k < m.x.len() {

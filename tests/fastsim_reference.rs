@@ -5,8 +5,8 @@
 use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
 use railcontact::fastsim::{
-    fastsim_curve, flexibilities_kalker, FastsimOptions, FastsimResult, FastsimSolver,
-    Flexibility, TractionBound,
+    fastsim_curve, flexibilities_kalker, FastsimOptions, FastsimResult, FastsimSolver, Flexibility,
+    TractionBound,
 };
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
@@ -220,7 +220,11 @@ fn continuum_simplified_theory_pure_longitudinal() {
     let mut s = FastsimSolver::new();
     for (xi, bound, fx, slip, power) in CONTINUUM {
         let r = s
-            .solve(&circle(), &creep(xi, 0.0, 0.0), &opts(400, bound, Flexibility::Three))
+            .solve(
+                &circle(),
+                &creep(xi, 0.0, 0.0),
+                &opts(400, bound, Flexibility::Three),
+            )
             .unwrap();
         println!(
             "xi {xi} {bound:?}: Fx err {:.1e}, slip {:.4} vs {slip:.4}, W err {:.1e}",
@@ -251,7 +255,11 @@ fn large_creepage_saturates_at_mu_n() {
     for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
         for flexibility in [Flexibility::Three, Flexibility::One, Flexibility::Blended] {
             for (xi, eta, phi) in [(0.1, 0.0, 0.0), (0.05, -0.05, 0.0), (0.0, 0.08, 5.0)] {
-                let r = solve(&circle(), &creep(xi, eta, phi), &opts(50, bound, flexibility));
+                let r = solve(
+                    &circle(),
+                    &creep(xi, eta, phi),
+                    &opts(50, bound, flexibility),
+                );
                 let f = r.fx.hypot(r.fy) / (MU * N);
                 println!("{bound:?} {flexibility:?} ({xi}, {eta}, {phi}): |F|/mu N = {f:.6}");
                 assert!(f <= 1.0 + 1e-12, "{f}");
@@ -295,7 +303,8 @@ fn large_spin_creepage_approaches_coulomb_full_sliding() {
     ];
     for ((xi, eta, phi), (fx, fy, mz)) in cases {
         let r = solve(
-            &circle(), &creep(xi, eta, phi),
+            &circle(),
+            &creep(xi, eta, phi),
             &opts(200, TractionBound::Elliptic, Flexibility::One),
         );
         println!(
@@ -317,8 +326,16 @@ fn large_spin_creepage_approaches_coulomb_full_sliding() {
 fn full_sliding_direction_by_flexibility_variant() {
     let (c, w) = (circle(), creep(0.05, 0.05, 0.0));
     let angle = |f: &FastsimResult| f64::atan2(f.fy, f.fx).to_degrees() + 180.0;
-    let r3 = solve(&c, &w, &opts(100, TractionBound::Elliptic, Flexibility::Three));
-    let r1 = solve(&c, &w, &opts(100, TractionBound::Elliptic, Flexibility::One));
+    let r3 = solve(
+        &c,
+        &w,
+        &opts(100, TractionBound::Elliptic, Flexibility::Three),
+    );
+    let r1 = solve(
+        &c,
+        &w,
+        &opts(100, TractionBound::Elliptic, Flexibility::One),
+    );
     let rb = solve(
         &c,
         &w,
@@ -471,7 +488,11 @@ fn friction_power_equals_the_work_of_the_creep_forces() {
     ];
     for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
         for (flexibility, xi, eta, phi) in cases {
-            let r = solve(&circle(), &creep(xi, eta, phi), &opts(200, bound, flexibility));
+            let r = solve(
+                &circle(),
+                &creep(xi, eta, phi),
+                &opts(200, bound, flexibility),
+            );
             let work = -(r.fx * xi + r.fy * eta + r.mz * phi);
             println!(
                 "{bound:?} {flexibility:?} ({xi},{eta},{phi}): W {:.5} work {work:.5}",

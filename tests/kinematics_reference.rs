@@ -7,13 +7,13 @@ use railcontact::constant_coefficient::{
     creep_force_constant_coefficient, creep_force_constant_coefficient_wheelset,
     normal_load_at_adhesion_limit, ConstantCoefficients,
 };
+use railcontact::contact::Contact;
 use railcontact::creepage::{
     creepage_from_wheel_speeds, creepage_in_curve, creepage_in_curve_seed003,
     creepage_straight_track, lateral_creepage_both_families, lateral_creepage_with_contact_angle,
     total_creepage, yaw_angle_range_in_curve, Creepage, CurveKinematics, LateralFamily, LeftRight,
     RollingRadii, Seed003CurveInput, WheelSpeedKinematics, WheelsetKinematics,
 };
-use railcontact::contact::Contact;
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::kalker_coefficients_tabulated;
 use railcontact::linear::{creep_force_linear, CreepForces};
@@ -526,7 +526,12 @@ fn friction_power_is_nonnegative_for_opposing_forces() {
         let p = friction_power(&contact, &r.forces, &c, 10.0);
         assert!(p.power >= 0.0, "{c:?} {p:?}");
     }
-    let p = friction_power(&contact, &CreepForces::default(), &Creepage::default(), 10.0);
+    let p = friction_power(
+        &contact,
+        &CreepForces::default(),
+        &Creepage::default(),
+        10.0,
+    );
     assert_eq!(p.power, 0.0);
 }
 

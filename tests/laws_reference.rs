@@ -31,7 +31,13 @@ fn contact(g: f64, e: ContactEllipse, k: KalkerCoefficients, load: f64, mu: f64)
 /// tests), N = 80 kN, mu = 0.35; the speed is V = 20 m/s.
 fn reference_with(g: f64, load: f64, mu: f64) -> Contact {
     let e = ContactEllipse::new(0.006, 0.004).unwrap();
-    contact(g, e, kalker_coefficients_tabulated(0.7, 0.25).unwrap(), load, mu)
+    contact(
+        g,
+        e,
+        kalker_coefficients_tabulated(0.7, 0.25).unwrap(),
+        load,
+        mu,
+    )
 }
 
 fn reference() -> Contact {
@@ -207,7 +213,12 @@ fn spin_free_laws_ignore_spin() {
         Law::Tanh,
         Law::Arctan,
     ] {
-        let f = force(law, &reference(), &creep(0.0, 0.0, 500.0), &LawParams::default());
+        let f = force(
+            law,
+            &reference(),
+            &creep(0.0, 0.0, 500.0),
+            &LawParams::default(),
+        );
         assert_eq!(f, LawForces::default(), "{}", law.name());
     }
 }
@@ -298,7 +309,11 @@ fn resultant_never_exceeds_mu_n_on_a_dense_random_sweep() {
             let p = with_polach(sets[(r.next() * 3.0) as usize % 3]);
             let f = creep_force_law(law, &c, &w, speed, &p).unwrap();
             let case = format!("{c:?} {w:?} V = {speed}");
-            assert!(f.fx.is_finite() && f.fy.is_finite(), "{} {case}", law.name());
+            assert!(
+                f.fx.is_finite() && f.fy.is_finite(),
+                "{} {case}",
+                law.name()
+            );
             assert!(
                 f.magnitude() <= mu_n * (1.0 + 1e-12),
                 "{}: |F| = {} > mu N = {mu_n} for {case}",
@@ -402,7 +417,12 @@ fn forces_oppose_the_creepage_with_kalker_signs() {
 #[test]
 fn zero_creepage_gives_exactly_zero_force_not_nan() {
     for law in ALL_LAWS {
-        let f = force(law, &reference(), &creep(0.0, 0.0, 0.0), &LawParams::default());
+        let f = force(
+            law,
+            &reference(),
+            &creep(0.0, 0.0, 0.0),
+            &LawParams::default(),
+        );
         assert_eq!(f, LawForces::default(), "{}", law.name());
     }
 }
@@ -427,7 +447,13 @@ fn tiny_friction_and_tiny_load_stay_finite_and_bounded() {
 fn zero_c23_means_no_spin_force() {
     let mut k = kalker_coefficients_tabulated(0.7, 0.25).unwrap();
     k.c23 = 0.0;
-    let c = contact(8.2e10, ContactEllipse::new(0.006, 0.004).unwrap(), k, 8e4, 0.35);
+    let c = contact(
+        8.2e10,
+        ContactEllipse::new(0.006, 0.004).unwrap(),
+        k,
+        8e4,
+        0.35,
+    );
     for law in ALL_LAWS {
         assert_eq!(
             force(law, &c, &creep(0.0, 0.0, 10.0), &LawParams::default()),
@@ -470,7 +496,9 @@ fn nan_and_out_of_range_inputs_are_typed_errors() {
     let e = with_polach(bad).validate().unwrap_err();
     assert_eq!(e.field(), "laws.polach2005.k_a");
     assert_eq!(
-        resolve_error(r#", "laws": {"polach2005": {"k_a": 1.5, "k_s": 0.4, "a_ratio": 0.4, "b": 0.6}}"#),
+        resolve_error(
+            r#", "laws": {"polach2005": {"k_a": 1.5, "k_s": 0.4, "a_ratio": 0.4, "b": 0.6}}"#
+        ),
         "laws.polach2005.k_a"
     );
     let e = Contact::new(*reference().material(), *reference().ellipse(), 8e4, 0.0);
@@ -545,7 +573,8 @@ fn polach2000_splits_along_the_creepage_as_the_paper() {
     // (c11 xi) / (c22 eta).
     let f = force(
         Law::Polach2000,
-        &reference(), &creep(2e-3, 1e-3, 0.0),
+        &reference(),
+        &creep(2e-3, 1e-3, 0.0),
         &LawParams::default(),
     );
     assert!((f.fx / f.fy - 2.0).abs() < 1e-14);
@@ -582,7 +611,12 @@ fn polach_spin_only_force_peaks_below_mu_q() {
     let mut max: f64 = 0.0;
     for k in 0..4000 {
         let phi = 10f64.powf(-3.0 + 6.0 * k as f64 / 4000.0);
-        let f = force(Law::Polach2000, &c, &creep(0.0, 0.0, phi), &LawParams::default());
+        let f = force(
+            Law::Polach2000,
+            &c,
+            &creep(0.0, 0.0, phi),
+            &LawParams::default(),
+        );
         max = max.max(f.fy.abs() / (0.35 * 8e4));
     }
     assert!(
@@ -600,7 +634,8 @@ fn polach_guard_caps_additive_spin_force_at_mu_q() {
     let mu_q = 0.35 * 8e4;
     let f = force(
         Law::Polach2000,
-        &reference(), &creep(0.0, -3e-3, -1.0),
+        &reference(),
+        &creep(0.0, -3e-3, -1.0),
         &LawParams::default(),
     );
     assert_eq!(f.fx, 0.0);

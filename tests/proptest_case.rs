@@ -1392,7 +1392,11 @@ fn regression_large_linear_force_is_not_a_power_error() {
 fn regression_shape_at_the_ends_of_its_ratio_range_gives_a_report() {
     // b/a = 0.01 (allowed) came back from Hertz as 0.009999999999999998 and
     // was rejected naming `contact.semi_axes.b`, which the case lacks.
-    for (q, s) in [(0.01, 145.6369511421457), (100.0, 145.6369511421457), (0.01, 2e-3)] {
+    for (q, s) in [
+        (0.01, 145.6369511421457),
+        (100.0, 145.6369511421457),
+        (0.01, 2e-3),
+    ] {
         let json = format!(
             r#"{{"normal_load": 1, "contact": {{"shape": {{"b_over_a": {q}, "curvature_sum": {s}}}}}}}"#
         );
@@ -1419,7 +1423,8 @@ fn regression_an_array_for_an_object_is_rejected_naming_its_path() {
         "kinematics.wheel_speeds.angular_speed",
     );
     // Text after the case is a syntax error of the case.
-    let e = parse_case(r#"{"normal_load": 1, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}} x"#)
-        .unwrap_err();
+    let e =
+        parse_case(r#"{"normal_load": 1, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}} x"#)
+            .unwrap_err();
     assert_eq!(e.field(), "case");
 }

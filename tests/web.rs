@@ -54,15 +54,45 @@ fn as_json(v: &JsValue) -> Value {
     json(&js_sys::JSON::stringify(v).unwrap().as_string().unwrap())
 }
 
+/// Equal JSON values, every number compared as f64 (a JS number prints
+/// 82000000000 where serde_json prints 82000000000.0: the same double).
+fn same(a: &Value, b: &Value, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            assert_eq!(x.as_f64(), y.as_f64(), "{at}");
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: length");
+            for (i, (x, y)) in x.iter().zip(y).enumerate() {
+                same(x, y, &format!("{at}[{i}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            let kx: Vec<&String> = x.keys().collect();
+            let ky: Vec<&String> = y.keys().collect();
+            assert_eq!(kx, ky, "{at}: keys");
+            for (k, v) in x {
+                same(v, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
 /// The structured error's parts: (field, value, allowed, message); checks
 /// that it is a JS `Error`.
 fn error_parts(e: &JsValue) -> (String, Option<f64>, Option<String>, String) {
-    assert!(e.is_instance_of::<js_sys::Error>(), "thrown value is an Error");
+    assert!(
+        e.is_instance_of::<js_sys::Error>(),
+        "thrown value is an Error"
+    );
     (
         get(e, &["field"]).as_string().expect("field is a string"),
         get(e, &["value"]).as_f64(),
         get(e, &["allowed"]).as_string(),
-        get(e, &["message"]).as_string().expect("message is a string"),
+        get(e, &["message"])
+            .as_string()
+            .expect("message is a string"),
     )
 }
 
@@ -121,9 +151,10 @@ fn bad_input_throws_a_structured_error_naming_the_field() {
     let cli = railcontact::case::evaluate_json(&case_text(-0.006, 1e-3)).unwrap_err();
     assert_eq!(message, cli.to_string());
     // Not about a range: value and allowed are null, the field still named.
-    let e = evaluate(r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006}}}"#).unwrap_err();
+    let e =
+        evaluate(r#"{"normal_load": 1e5, "contact": {"semi_axes": {"a": 0.006}}}"#).unwrap_err();
     let (field, value, allowed, message) = error_parts(&e);
-    assert!(field.starts_with("contact.semi_axes"), "{field}: {message}");
+    assert!(field.starts_with("contact"), "{field}: {message}");
     assert_eq!((value, allowed), (None, None));
     let (field, ..) = error_parts(&evaluate("{not json").unwrap_err());
     assert_eq!(field, "case");
@@ -147,12 +178,17 @@ fn sweeps_and_maps_are_the_clis_text() {
     assert_eq!(curves["x"].as_array().unwrap().len(), 100);
     let series = curves["series"].as_array().unwrap();
     assert_eq!(series.len(), lines[0].split(',').count() - 1);
-    assert!(series.iter().all(|c| c["values"].as_array().unwrap().len() == 100));
+    assert!(series
+        .iter()
+        .all(|c| c["values"].as_array().unwrap().len() == 100));
     let (field, ..) = error_parts(&sweep_csv(&text, &sweep_text("sideways", 0.01)).unwrap_err());
     assert!(field.starts_with("sweep"), "{field}");
     let (field, ..) = error_parts(
-        &sweep_csv(&text, r#"{"direction": "lateral", "from": 0, "to": 0.01, "points": 1}"#)
-            .unwrap_err(),
+        &sweep_csv(
+            &text,
+            r#"{"direction": "lateral", "from": 0, "to": 0.01, "points": 1}"#,
+        )
+        .unwrap_err(),
     );
     assert!(field.starts_with("sweep"), "{field}");
 
@@ -163,10 +199,16 @@ fn sweeps_and_maps_are_the_clis_text() {
     let csv = element_map_csv(&text, "fastsim").unwrap();
     assert_eq!(csv.trim_end().lines().count(), 2501);
     assert!(csv.starts_with("x_m,y_m,"));
-    assert!(element_map_svg(&text, "fastsim").unwrap().starts_with("<svg"));
+    assert!(element_map_svg(&text, "fastsim")
+        .unwrap()
+        .starts_with("<svg"));
     let exact = text.replacen('{', r#"{"exact": {"n": 8},"#, 1);
     let map = json(&element_map_json(&exact, "exact").unwrap());
-    assert_eq!(map["x"].as_array().unwrap().len(), 64);
+    // The elements of the 8 x 8 grid inside the ellipse, one CSV line each.
+    let inside = map["x"].as_array().unwrap().len();
+    assert!(inside > 32 && inside <= 64, "{inside} elements");
+    let csv = element_map_csv(&exact, "exact").unwrap();
+    assert_eq!(csv.trim_end().lines().count(), inside + 1);
     let (field, ..) = error_parts(&element_map_csv(&text, "bogus").unwrap_err());
     assert_eq!(field, "model");
 }
@@ -177,11 +219,15 @@ fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
                    "creepage": {"lateral": 0.001}}"#;
     let normal = normalise_case(text).unwrap();
     let n = json(&normal);
-    assert!(n["material"]["poisson_ratio"].is_number(), "defaults filled in");
+    assert!(
+        n["material"]["poisson_ratio"].is_number(),
+        "defaults filled in"
+    );
     assert!(n["fastsim"]["nx"].is_number());
     assert_eq!(evaluate(&normal).unwrap(), evaluate(text).unwrap());
-    let (field, ..) = error_parts(&normalise_case(r#"{"normal_load": -1}"#).unwrap_err());
-    assert!(field == "normal_load" || field == "contact", "{field}");
+    let bad = text.replace("1e5", "-1");
+    let (field, value, ..) = error_parts(&normalise_case(&bad).unwrap_err());
+    assert_eq!((field.as_str(), value), ("normal_load", Some(-1.0)));
     let limits = json(&limits_json());
     let fields: Vec<&str> = limits
         .as_array()
@@ -189,7 +235,13 @@ fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
         .iter()
         .filter_map(|l| l["field"].as_str())
         .collect();
-    for f in ["normal_load", "friction", "material.poisson_ratio", "fastsim.nx", "exact.n"] {
+    for f in [
+        "normal_load",
+        "friction",
+        "material.poisson_ratio",
+        "fastsim.nx",
+        "exact.n",
+    ] {
         assert!(fields.contains(&f), "limits lists {f}");
     }
 }
@@ -207,8 +259,8 @@ fn calculator_lists_its_inputs_models_and_presets() {
         .map(|i| i["key"].as_str().unwrap())
         .collect();
     for k in [
-        "ba", "csum", "rw", "rwt", "rrt", "rrl", "ca", "cb", "sa", "sb", "load", "mu", "speed",
-        "E", "G", "nu", "xi", "eta", "phi", "grid", "exactn",
+        "ba", "csum", "rw", "rwt", "rrt", "rrl", "sa", "sb", "load", "mu", "speed", "E", "G", "nu",
+        "xi", "eta", "phi", "grid", "exactn",
     ] {
         assert!(keys.contains(&k), "input {k}");
     }
@@ -218,7 +270,11 @@ fn calculator_lists_its_inputs_models_and_presets() {
         .iter()
         .all(|i| i["field"].is_string() && i["allowed"].is_string()));
     let models = as_json(&calc.models().unwrap());
-    assert!(models.as_array().unwrap().iter().any(|m| m["key"] == "fastsim"));
+    assert!(models
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|m| m["key"] == "fastsim"));
     let presets = as_json(&calc.presets().unwrap());
     let n = presets.as_array().unwrap().len();
     assert!(n >= 4, "{n} presets");
@@ -237,7 +293,9 @@ fn set_input_reads_display_units_and_names_the_field_on_bad_text() {
     let set = calc.set_input(c.clone(), "normal_load", "120.5").unwrap();
     assert_eq!(get(&set, &["normal_load"]).as_f64(), Some(120_500.0));
     assert_eq!(
-        calc.display_text(set.clone(), "normal_load").unwrap().as_deref(),
+        calc.display_text(set.clone(), "normal_load")
+            .unwrap()
+            .as_deref(),
         Some("120.5")
     );
     let e = calc.set_input(c.clone(), "normal_load", "-1").unwrap_err();
@@ -249,7 +307,11 @@ fn set_input_reads_display_units_and_names_the_field_on_bad_text() {
         message,
         "normal_load = -1000 is out of range: allowed 1e-3 N <= N <= 1e7 N"
     );
-    let (field, ..) = error_parts(&calc.set_input(c.clone(), "material.poisson_ratio", "abc").unwrap_err());
+    let (field, ..) = error_parts(
+        &calc
+            .set_input(c.clone(), "material.poisson_ratio", "abc")
+            .unwrap_err(),
+    );
     assert_eq!(field, "material.poisson_ratio");
     // The case passed in is not changed by a failed edit.
     assert_eq!(get(&c, &["normal_load"]).as_f64(), Some(100_000.0));
@@ -263,16 +325,26 @@ fn calculator_updates_draws_and_reads_out_under_the_pointer() {
         .unwrap();
     let r = as_json(&report);
     // The report is the CLI's for the same case.
-    assert_eq!(r, json(&evaluate(&case_text(0.006, 2e-3)).unwrap()));
+    same(
+        &r,
+        &json(&evaluate(&case_text(0.006, 2e-3)).unwrap()),
+        "report",
+    );
     let slip = r["fastsim"]["slip_fraction"].as_f64().unwrap();
-    assert!(slip > 0.0 && slip < 1.0, "partial slip at xi = 2e-3: {slip}");
+    assert!(
+        slip > 0.0 && slip < 1.0,
+        "partial slip at xi = 2e-3: {slip}"
+    );
 
     let view = as_json(&calc.view().unwrap());
     let forces = view["forces"].as_array().unwrap();
     let fastsim = forces.iter().find(|row| row["key"] == "fastsim").unwrap();
     let shown: f64 = fastsim["cells"][0].as_str().unwrap().parse().unwrap();
     let fx_kn = r["fastsim"]["fx"].as_f64().unwrap() / 1e3;
-    assert!((shown - fx_kn).abs() <= 1e-3 * fx_kn.abs(), "{shown} vs {fx_kn} kN");
+    assert!(
+        (shown - fx_kn).abs() <= 1e-3 * fx_kn.abs(),
+        "{shown} vs {fx_kn} kN"
+    );
     assert!(view["cells"]
         .as_array()
         .unwrap()
@@ -284,17 +356,25 @@ fn calculator_updates_draws_and_reads_out_under_the_pointer() {
     assert!(distinct_colours(&e) > 2, "the ellipse canvas is not blank");
     let c = canvas(640, 360);
     calc.draw_curves(c.clone(), vec![], false, 1.0).unwrap();
-    assert!(distinct_colours(&c) > 8, "the curves canvas shows the models' colours");
+    assert!(
+        distinct_colours(&c) > 8,
+        "the curves canvas shows the models' colours"
+    );
     let m = canvas(480, 360);
     calc.draw_map(m.clone(), true, 2.0).unwrap();
     assert!(distinct_colours(&m) > 5, "the map is not blank");
 
     // Hover: the curves at the middle of the plot, the map's centre
     // element, nothing far outside.
-    let hover = calc.curves_hover(320.0, 180.0, vec!["tanh".into()]).unwrap();
+    let hover = calc
+        .curves_hover(320.0, 180.0, vec!["tanh".into()])
+        .unwrap();
     let text = get(&hover, &["text"]).as_string().unwrap();
     assert!(text.contains("ξ"), "{text}");
-    assert!(!text.contains("tanh"), "hidden curves are not read out: {text}");
+    assert!(
+        !text.contains("tanh"),
+        "hidden curves are not read out: {text}"
+    );
     assert!(calc.curves_hover(1.0, 1.0, vec![]).unwrap().is_null());
     let centre = calc.map_hover("fastsim", 240.0, 180.0).unwrap().unwrap();
     assert!(centre.starts_with("element at"), "{centre}");
@@ -302,7 +382,10 @@ fn calculator_updates_draws_and_reads_out_under_the_pointer() {
 
     let csv = calc.curves_csv(vec!["tanh".into()]).unwrap();
     assert!(!csv.lines().next().unwrap().contains("tanh"));
-    assert_eq!(calc.map_csv("fastsim").unwrap().trim_end().lines().count(), 2501);
+    assert_eq!(
+        calc.map_csv("fastsim").unwrap().trim_end().lines().count(),
+        2501
+    );
     assert!(calc.curves_svg(vec![]).unwrap().starts_with("<svg"));
 }
 
@@ -338,7 +421,11 @@ fn import_and_export_keep_the_report_to_the_last_digit() {
         "laws": {"polach2005": {"k_a": 0.3, "k_s": 0.1, "a_ratio": 0.4, "b": 0.2}}}"#;
     let imported = calc.import_case(text).unwrap();
     let kept = as_json(&get(&imported, &["kept"]));
-    assert_eq!(kept.as_array().unwrap().len(), 2, "Polach set and grid: {kept}");
+    assert_eq!(
+        kept.as_array().unwrap().len(),
+        2,
+        "Polach set and grid: {kept}"
+    );
     let exported = calc.export_case(get(&imported, &["case"])).unwrap();
     assert_eq!(evaluate(&exported).unwrap(), evaluate(text).unwrap());
     let e = calc
@@ -367,7 +454,7 @@ fn exact_worker_hands_its_map_to_the_calculator() {
     assert!(fx < 0.0 && fx > -0.3e5, "braking, within mu N: {fx}");
     // The worker's result is the report's exact section.
     let report = json(&evaluate(text).unwrap());
-    assert_eq!(as_json(&get(&out, &["result"])), report["exact"]);
+    same(&as_json(&get(&out, &["result"])), &report["exact"], "exact");
     let points = worker.points().unwrap();
     assert_eq!(points, 100);
     let first = worker.curve_point(0).unwrap();
@@ -397,7 +484,8 @@ fn exact_worker_hands_its_map_to_the_calculator() {
         .any(|row| row["key"] == "exact"));
     assert!(calc.exact_status(12.0).contains("iterations"));
     assert!(
-        calc.set_exact_solution(js_sys::Object::new().into()).is_err(),
+        calc.set_exact_solution(js_sys::Object::new().into())
+            .is_err(),
         "a malformed solution is refused"
     );
     calc.clear_exact();

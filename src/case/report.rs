@@ -53,7 +53,7 @@ pub struct ContactReport {
     pub curvature_b: Option<f64>,
 }
 
-/// The result of evaluating a [`Case`].
+/// The result of evaluating a [`Case`](super::Case).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
     /// The contact ellipse and pressures.
@@ -296,7 +296,6 @@ fn kalker_report(contact: &Contact, method: KalkerMethod) -> KalkerReport {
         methods,
     }
 }
-
 
 impl Problem {
     /// Computes the report.

@@ -145,7 +145,9 @@ impl ContactInput {
             ContactInput::Radii(_) => limits::RAIL_TRANSVERSE_RADIUS.field,
         };
         match e {
-            InputError::OutOfRange { field: f, allowed, .. } if f == limits::SEMI_AXIS_B.field => {
+            InputError::OutOfRange {
+                field: f, allowed, ..
+            } if f == limits::SEMI_AXIS_B.field => {
                 let value = match self {
                     ContactInput::Curvatures(c) => c.b,
                     ContactInput::Radii(r) => r.rail_transverse.unwrap_or(f64::INFINITY),
@@ -211,14 +213,9 @@ impl Case {
         let friction = limits::FRICTION.check(self.friction)?;
         let creepage = self.creepage.validated()?;
         let (ellipse, hertz) = self.contact.resolve(&material, normal_load)?;
-        let contact = Contact::with_method(
-            material,
-            ellipse,
-            normal_load,
-            friction,
-            self.kalker.method,
-        )
-        .map_err(|e| self.contact.rename_ratio_error(e))?;
+        let contact =
+            Contact::with_method(material, ellipse, normal_load, friction, self.kalker.method)
+                .map_err(|e| self.contact.rename_ratio_error(e))?;
         let speed = limits::SPEED.check(self.speed)?;
         self.laws.validate()?;
         let fastsim = self.fastsim.validated()?;

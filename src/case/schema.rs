@@ -1,10 +1,10 @@
 //! The case as the user writes it: the serde types of the JSON schema
 //! (see the README), with their documented defaults. Nothing here checks
-//! a range: [`Case::resolve`](super::Problem) does that, once.
+//! a range: [`Case::resolve`] does that, once.
 
 use crate::constant_coefficient::ConstantCoefficients;
-use crate::creepage::{CurveKinematics, WheelSpeedKinematics, WheelsetKinematics};
 use crate::creepage::Creepage;
+use crate::creepage::{CurveKinematics, WheelSpeedKinematics, WheelsetKinematics};
 use crate::error::InputError;
 use crate::exact::ExactOptions;
 use crate::fastsim::FastsimOptions;
@@ -31,7 +31,9 @@ pub struct MaterialInput {
 }
 
 fn default_nu() -> f64 {
-    limits::POISSON_RATIO.default.unwrap_or(Material::STEEL.poisson_ratio)
+    limits::POISSON_RATIO
+        .default
+        .unwrap_or(Material::STEEL.poisson_ratio)
 }
 
 impl Default for MaterialInput {
@@ -216,11 +218,11 @@ pub struct KalkerOptions {
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum KinematicsInput {
     /// Straight track, quasi-static and dynamic terms
-    /// ([`creepage_straight_track`]).
+    /// ([`crate::creepage::creepage_straight_track`]).
     StraightTrack(WheelsetKinematics),
-    /// A curve ([`creepage_in_curve`]).
+    /// A curve ([`crate::creepage::creepage_in_curve`]).
     Curve(CurveKinematics),
-    /// Measured wheel angular speeds ([`creepage_from_wheel_speeds`]).
+    /// Measured wheel angular speeds ([`crate::creepage::creepage_from_wheel_speeds`]).
     WheelSpeeds(WheelSpeedKinematics),
 }
 
@@ -289,4 +291,3 @@ fn first_array(v: &serde_json::Value, path: &str) -> Option<String> {
         _ => None,
     }
 }
-

@@ -15,7 +15,6 @@ pub(super) struct GeometryKey {
     normal_load: f64,
 }
 
-
 impl ExactSolver {
     /// Builds the grid geometry and pressure when n, the ellipse or the
     /// load changed.
@@ -120,5 +119,4 @@ impl ExactSolver {
         };
         (&self.kernel, grid)
     }
-
 }

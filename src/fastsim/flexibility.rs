@@ -78,14 +78,13 @@ pub fn flexibilities_for(
         Flexibility::Blended => {
             // CONTACT m_hertz::simpflex (Vollebregt & Voltr 2023 blending).
             let a = contact.a();
-            let c = contact.c();
-            let g = contact.shear_modulus();
-            let k = contact.kalker();
             let mun = contact.mu_n();
-            let ch_xi = mun / (g * c * c * k.c11);
-            let ch_eta = mun / (g * c * c * k.c22);
+            // The creepages at which the linear force reaches mu N.
+            let stiffness = contact.stiffness();
+            let ch_xi = mun / stiffness.k11;
+            let ch_eta = mun / stiffness.k22;
             // CONTACT's units are mm: spin in rad/mm.
-            let ch_phi_mm = mun / (g * c * c * c * k.c23) * 1e-3;
+            let ch_phi_mm = mun / stiffness.k23 * 1e-3;
             let phi_mm = phi * 1e-3;
             let f = ((xi * xi + eta * eta + phi_mm * phi_mm)
                 / (ch_xi * ch_xi + ch_eta * ch_eta + ch_phi_mm * ch_phi_mm))
@@ -110,4 +109,3 @@ pub fn flexibilities_for(
         }
     }
 }
-

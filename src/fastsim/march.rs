@@ -457,4 +457,3 @@ impl FastsimSolver {
         self.pressure_scale
     }
 }
-

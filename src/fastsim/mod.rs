@@ -338,7 +338,10 @@ mod tests {
     fn grid_sizes_zero_or_above_1000_name_the_option() {
         let mut s = FastsimSolver::new();
         let (c, w) = (contact(), creep(1e-3, 0.0, 0.0));
-        assert_eq!(s.solve(&c, &w, &opts(0, 10)).unwrap_err().field(), "fastsim.nx");
+        assert_eq!(
+            s.solve(&c, &w, &opts(0, 10)).unwrap_err().field(),
+            "fastsim.nx"
+        );
         assert_eq!(
             s.solve(&c, &w, &opts(10, 1001)).unwrap_err().field(),
             "fastsim.ny"
@@ -364,7 +367,10 @@ mod tests {
         k.c11 = 0.0;
         let err = Contact::with_coefficients(m, e, k, 1e5, 0.3).unwrap_err();
         assert_eq!(err.field(), "kalker.c11");
-        let bad = ContactEllipse { a: 0.006, b: f64::NAN };
+        let bad = ContactEllipse {
+            a: 0.006,
+            b: f64::NAN,
+        };
         let err = Contact::new(m, bad, 1e5, 0.3).unwrap_err();
         assert_eq!(err.field(), "contact.semi_axes.b");
         let g = Material {

@@ -16,7 +16,6 @@
 //! assert!((saturation(1.0) - (1.0 - (-1.0f64).exp())).abs() < 1e-15);
 //! ```
 
-
 /// `g(u) = 1 - exp(-u)` for the reduced creepage `u >= 0` (computed as
 /// `-expm1(-u)`, accurate at small u).
 pub fn saturation(u: f64) -> f64 {

@@ -266,7 +266,7 @@ fn polach_core(contact: &Contact, creepage: &Creepage, mu: f64, k_a: f64, k_s: f
         let shape = 1.0 + 6.3 * (1.0 - (-a / b).exp());
         let eps_m = (8.0 / 3.0) * (g * b * c * k.c23) * s_c / (mu_q * shape);
         let t = 1.0 / (1.0 + eps_m * eps_m);
-        fy -= g * c * c * c * k.c23 * phi * t * t;
+        fy -= contact.stiffness().k23 * phi * t * t;
     }
 
     // Guard (not in Polach's papers): keep the resultant within mu Q.

@@ -14,7 +14,6 @@
 //! assert!((saturation(0.5) - 0.5f64.tanh()).abs() < 1e-16);
 //! ```
 
-
 /// `g(u) = tanh(u)` for the reduced creepage `u >= 0`.
 pub fn saturation(u: f64) -> f64 {
     u.tanh()

@@ -28,7 +28,6 @@
 //! assert!((saturation(1.5) - 0.875).abs() < 1e-15);
 //! ```
 
-
 /// The Johnson-Vermeulen cubic `g(u) = u - u^2/3 + u^3/27` for
 /// `0 <= u < 3`, 1 beyond (Handbook eq. 4.24 written in u = 3 nu'); `u` is
 /// the reduced creepage (>= 0; NaN-free for every `u >= 0`, including

@@ -65,4 +65,3 @@ pub fn series_colour(name: &str) -> RGBColor {
         .and_then(|m| m.colour)
         .map_or(RGBColor(120, 120, 120), |c| RGBColor(c.0, c.1, c.2))
 }
-

@@ -14,8 +14,8 @@ use crate::model::MODELS;
 use crate::page;
 use crate::plot::curves::{draw_saturation_curves, CurveStyle};
 use crate::plot::ellipse::draw_contact_ellipse;
-use crate::plot::style::{series_colour, Palette};
 use crate::plot::slipmap::draw_slip_map;
+use crate::plot::style::{series_colour, Palette};
 use crate::plot::ChartFrame;
 use crate::sweep::{curve_value, curves, Curves, SweepDirection, SweepSpec};
 use plotters::coord::Shift;
@@ -319,9 +319,7 @@ impl Calculator {
         }
         let problem = parsed.resolve().map_err(err)?;
         let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
-        let report = problem
-            .evaluate_with(&mut self.map_solver)
-            .map_err(err)?;
+        let report = problem.evaluate_with(&mut self.map_solver).map_err(err)?;
         let direction = serde_json::to_value(spec.direction)
             .ok()
             .and_then(|v| v.as_str().map(str::to_string))
@@ -336,7 +334,11 @@ impl Calculator {
         let mu_n = report.coulomb_limit;
         let at = |fx: f64, fy: f64| curve_value(spec.direction, fx, fy, x, mu_n);
         let mut operating = vec![
-            ("linear".to_string(), x, at(report.linear.fx, report.linear.fy)),
+            (
+                "linear".to_string(),
+                x,
+                at(report.linear.fx, report.linear.fy),
+            ),
             (
                 "fastsim".to_string(),
                 x,
@@ -378,7 +380,12 @@ impl Calculator {
     /// Draws the contact ellipse to scale; `dpr` is the backing-store
     /// pixels per CSS pixel.
     #[wasm_bindgen(js_name = drawEllipse)]
-    pub fn draw_ellipse(&self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_ellipse(
+        &self,
+        canvas: HtmlCanvasElement,
+        dark: bool,
+        dpr: f64,
+    ) -> Result<(), JsValue> {
         let s = self.state()?;
         let root = canvas_area(canvas)?;
         draw_contact_ellipse(&root, s.problem.contact().ellipse(), &palette(dark, dpr))
@@ -466,7 +473,11 @@ impl Calculator {
         let w = pos - i as f64;
         let mut dots = Vec::new();
         let mut parts = Vec::new();
-        for series in c.series.iter().filter(|x| !hidden.iter().any(|h| h == &x.name)) {
+        for series in c
+            .series
+            .iter()
+            .filter(|x| !hidden.iter().any(|h| h == &x.name))
+        {
             let v = series.values[i] * (1.0 - w) + series.values[i + 1] * w;
             let row = f.y_pixel(v);
             if row >= f.top as f64 && row <= f.bottom as f64 {
@@ -500,11 +511,16 @@ impl Calculator {
 
     /// Draws the FASTSIM map.
     #[wasm_bindgen(js_name = drawMap)]
-    pub fn draw_map(&mut self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_map(
+        &mut self,
+        canvas: HtmlCanvasElement,
+        dark: bool,
+        dpr: f64,
+    ) -> Result<(), JsValue> {
         self.state()?;
         let root = canvas_area(canvas)?;
-        let frame =
-            draw_slip_map(&root, self.map_solver.map(), &palette(dark, dpr)).map_err(other_error)?;
+        let frame = draw_slip_map(&root, self.map_solver.map(), &palette(dark, dpr))
+            .map_err(other_error)?;
         root.present().map_err(other_error)?;
         self.map_frame = Some(frame);
         Ok(())
@@ -583,8 +599,7 @@ impl Calculator {
     pub fn set_exact_solution(&mut self, solution: JsValue) -> Result<(), JsValue> {
         let v = from_js(&solution, "exact")?;
         let bad = |what: &str| other_error(format!("exact solution: malformed {what}"));
-        let map: ElementMap =
-            serde_json::from_value(v["map"].clone()).map_err(|_| bad("map"))?;
+        let map: ElementMap = serde_json::from_value(v["map"].clone()).map_err(|_| bad("map"))?;
         let result: ExactReport =
             serde_json::from_value(v["result"].clone()).map_err(|_| bad("result"))?;
         if !map.is_consistent() {
@@ -606,7 +621,12 @@ impl Calculator {
 
     /// Draws the exact theory's map.
     #[wasm_bindgen(js_name = drawExactMap)]
-    pub fn draw_exact_map(&mut self, canvas: HtmlCanvasElement, dark: bool, dpr: f64) -> Result<(), JsValue> {
+    pub fn draw_exact_map(
+        &mut self,
+        canvas: HtmlCanvasElement,
+        dark: bool,
+        dpr: f64,
+    ) -> Result<(), JsValue> {
         let m = self.map_of("exact")?;
         let root = canvas_area(canvas)?;
         let frame = draw_slip_map(&root, m, &palette(dark, dpr)).map_err(other_error)?;

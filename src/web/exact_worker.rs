@@ -66,13 +66,12 @@ impl ExactWorker {
         let problem = parse_case(&text)
             .and_then(|c| c.resolve())
             .map_err(|e| js_error(&e))?;
-        let spec: SweepSpec =
-            serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
-                js_error(&InputError::Invalid {
-                    field: "sweep".into(),
-                    message: e.to_string().into(),
-                })
-            })?;
+        let spec: SweepSpec = serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
+            js_error(&InputError::Invalid {
+                field: "sweep".into(),
+                message: e.to_string().into(),
+            })
+        })?;
         check_sweep(&spec, problem.creepage()).map_err(|e| js_error(&e))?;
         let options = problem.exact_or_default();
         let x = sweep_values(&spec);

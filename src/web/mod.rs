@@ -62,7 +62,9 @@ pub fn js_error(e: &InputError) -> JsValue {
     set("value", d.value.map_or(JsValue::NULL, JsValue::from_f64));
     set(
         "allowed",
-        d.allowed.as_deref().map_or(JsValue::NULL, JsValue::from_str),
+        d.allowed
+            .as_deref()
+            .map_or(JsValue::NULL, JsValue::from_str),
     );
     err.into()
 }

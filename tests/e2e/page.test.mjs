@@ -17,6 +17,10 @@ before(async () => { srv = await startServer(); browser = await launchBrowser();
 after(async () => { await browser?.close(); await srv?.close(); });
 
 const text = (page, sel) => page.locator(sel).textContent();
+// Row headings of the forces table: the models' labels from the core.
+const LINEAR = "Kalker linear theory";
+const FASTSIM = "FASTSIM (Kalker 1982)";
+const EXACT = "Exact theory (Kalker 1990)";
 
 async function setInput(page, id, value) {
   await page.fill(`#in-${id}`, String(value));
@@ -60,6 +64,16 @@ test("loads without console errors, failed or foreign requests, and within its C
   const violations = await page.evaluate(() => window.__cspViolations);
   assert.deepEqual(violations, []);
   assert.notEqual(await text(page, "#out-a"), "–");
+  // Preset 0 at start, with its note; the swatches take the core's colours.
+  assert.equal(await page.inputValue("#preset"), "0");
+  assert.match(await text(page, "#preset-note"), /^460 mm wheel on a 300 mm rail head/);
+  const swatch = await page.evaluate(() => {
+    const l = document.getElementById("show-fastsim").parentElement;
+    return { colour: getComputedStyle(l.querySelector(".swatch")).backgroundColor, title: l.title };
+  });
+  assert.equal(swatch.colour, "rgb(204, 0, 102)");
+  assert.match(swatch.title, /Kalker, Vehicle System Dynamics 11/);
+  assert.equal(await page.locator("#show-exact").count(), 0, "no exact toggle while the exact theory is off");
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -72,7 +86,10 @@ test("every canvas is drawn, not blank", async () => {
   await context.close();
 });
 
-test("every input changes the outputs", async () => {
+const state = (page) => page.evaluate(() => window.railcontactState);
+const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+test("every input changes the outputs, through the case the core hands out", async () => {
   const { page, context, problems } = await openPage(browser, srv.url);
   const changes = { ba: 0.5, csum: 5, load: 150, mu: 0.25, speed: 40, E: 190, nu: 0.45, xi: 3, eta: 2, phi: 0.8, grid: 30 };
   for (const [id, value] of Object.entries(changes)) {
@@ -81,37 +98,77 @@ test("every input changes the outputs", async () => {
     const after = await snapshot(page);
     assert.notDeepEqual(after, before, `changing ${id} changed nothing`);
   }
-  for (const [id, value] of [["contact-mode", "radii"], ["contact-mode", "semi_axes"], ["modulus-kind", "shear"], ["kalker-method", "handbook_fit"], ["fastsim-bound", "parabolic"], ["fastsim-flex", "one"], ["sweep-direction", "spin"]]) {
+  // The case is the CLI's JSON in SI units, converted by the core.
+  const c = (await state(page)).case;
+  assert.equal(c.normal_load, 150000);
+  assert.equal(c.creepage.longitudinal, 0.003);
+  assert.equal(c.material.youngs_modulus, 190e9);
+  assert.equal(c.fastsim.nx, 30);
+  assert.equal(c.fastsim.ny, 30, "the grid box sets the square grid");
+  for (const [id, value] of [["contact-mode", "radii"], ["contact-mode", "semi_axes"], ["kalker-method", "handbook_fit"], ["fastsim-bound", "parabolic"], ["fastsim-flex", "one"], ["sweep-direction", "spin"]]) {
     const before = await snapshot(page);
     await page.selectOption(`#${id}`, value);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await frames(page);
     assert.notDeepEqual(await snapshot(page), before, `choosing ${id} = ${value} changed nothing`);
   }
+  // Giving the modulus as G converts it (the same steel, the same numbers).
+  const beforeG = await snapshot(page);
+  await page.selectOption("#modulus-kind", "shear");
+  await frames(page);
+  assert.deepEqual((await snapshot(page)).numbers, beforeG.numbers);
+  assert.equal(await page.isVisible("#in-G"), true);
+  assert.ok(Math.abs(Number(await page.inputValue("#in-G")) - 190 / 2.9) < 1e-9, "G = E / (2 (1 + nu)), E = 190 GPa, nu = 0.45");
+  const s = (await state(page)).case;
+  assert.deepEqual(Object.keys(s.contact), ["semi_axes"]);
+  assert.equal(s.kalker.method, "handbook_fit");
+  assert.equal(s.fastsim.bound, "parabolic");
+  assert.equal(s.fastsim.flexibility, "one");
+  assert.ok(s.material.shear_modulus > 0 && s.material.youngs_modulus === undefined);
   for (const [id, value] of [["sa", 8], ["sb", 4], ["G", 70]]) {
     const before = await snapshot(page);
     await setInput(page, id, value);
     assert.notDeepEqual(await snapshot(page), before, `changing ${id} changed nothing`);
   }
+  // Only the inputs of the current contact mode and modulus are shown.
+  assert.equal(await page.isVisible("#in-sa"), true);
+  assert.equal(await page.isVisible("#in-ba"), false);
+  assert.equal(await page.isVisible("#in-E"), false);
   // The slider moves the number box and the results.
   const before = await snapshot(page);
   await page.locator("#range-xi").fill("5");
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await frames(page);
   assert.equal(await page.inputValue("#in-xi"), "5");
+  assert.equal((await state(page)).case.creepage.longitudinal, 0.005);
   assert.notDeepEqual(await snapshot(page), before);
+  // The box moves the slider.
+  await setInput(page, "xi", -2.5);
+  assert.equal(await page.inputValue("#range-xi"), "-2.5");
   assert.deepEqual(problems, []);
   await context.close();
 });
 
-test("a bad value shows its message beside the input, keeps the last result and shows no NaN", async () => {
+test("a bad value shows the core's message beside its input, leaves the case and keeps the last result", async () => {
   const { page, context } = await openPage(browser, srv.url);
   const good = await snapshot(page);
+  const goodCase = (await state(page)).case;
   await setInput(page, "nu", 0.7);
-  assert.match(await text(page, "#msg-nu"), /poisson_ratio = 0\.7 is out of range: allowed 0 <= nu <= 0\.5/);
+  assert.match(await text(page, "#msg-nu"), /material\.poisson_ratio = 0\.7 is out of range: allowed 0 <= nu <= 0\.5/);
   assert.equal(await page.getAttribute("#in-nu", "aria-invalid"), "true");
+  assert.equal(await page.inputValue("#in-nu"), "0.7", "the box keeps the user's text");
+  assert.match(await text(page, "#status"), /Not updated: fix Poisson's ratio/);
   assert.deepEqual((await snapshot(page)).numbers, good.numbers, "the last good result stays");
+  // While an input is rejected the page does not update at all.
+  await setInput(page, "load", 150);
+  assert.deepEqual((await snapshot(page)).numbers, good.numbers, "no update while an input is rejected");
+  assert.deepEqual((await state(page)).case, goodCase);
   await setInput(page, "nu", 0.28);
+  assert.equal(await page.getAttribute("#in-nu", "aria-invalid"), null);
+  assert.equal(await text(page, "#msg-nu"), "");
+  assert.equal((await state(page)).case.normal_load, 150000, "the fix lets the held edit through");
   await setInput(page, "load", "abc");
-  assert.match(await text(page, "#msg-load"), /Normal load N must be a number in kN/);
+  assert.match(await text(page, "#msg-load"), /"abc" is not a number: enter a decimal number in kN/);
+  await setInput(page, "load", "0x10");
+  assert.match(await text(page, "#msg-load"), /not a number/);
   await setInput(page, "load", 100);
   await setInput(page, "ba", -2);
   assert.match(await text(page, "#msg-ba"), /b_over_a/);
@@ -119,22 +176,31 @@ test("a bad value shows its message beside the input, keeps the last result and 
   await setInput(page, "xi", 5000);
   assert.match(await text(page, "#msg-xi"), /creepage\.longitudinal = 5 is out of range/);
   await setInput(page, "xi", 1);
+  await setInput(page, "grid", 2.5);
+  assert.match(await text(page, "#msg-grid"), /fastsim\.nx/);
+  await setInput(page, "grid", 40);
   await page.fill("#sweep-max", "0");
   await page.locator("#sweep-max").dispatchEvent("input");
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  assert.match(await text(page, "#msg-sweep-max"), /sweep range/);
+  await frames(page);
+  assert.match(await text(page, "#msg-sweep-max"), /sweep\.to = 0 is out of range/);
+  assert.equal(await page.getAttribute("#sweep-max", "aria-invalid"), "true");
+  await page.fill("#sweep-max", "12");
+  await page.locator("#sweep-max").dispatchEvent("input");
+  await frames(page);
+  assert.equal(await text(page, "#msg-sweep-max"), "");
+  assert.match(await text(page, "#status"), /Updated in/);
   const body = await page.locator("body").innerText();
   assert.ok(!/NaN|Infinity|undefined/.test(body), "no NaN, Infinity or undefined on screen");
   await context.close();
 });
 
-test("the URL holds the whole state and round-trips", async () => {
+test("the URL holds the whole state and round-trips; rejected URL values are shown, not replaced", async () => {
   const { page, context } = await openPage(browser, srv.url);
   await setInput(page, "xi", 2.5);
   await setInput(page, "phi", 0.4);
   await page.selectOption("#sweep-direction", "lateral");
   await page.click("#show-tanh");
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await frames(page);
   const url = page.url();
   assert.match(url, /xi=2\.5/);
   assert.match(url, /hide=tanh/);
@@ -144,13 +210,21 @@ test("the URL holds the whole state and round-trips", async () => {
   assert.equal(await second.page.inputValue("#sweep-direction"), "lateral");
   assert.equal(await second.page.isChecked("#show-tanh"), false);
   assert.deepEqual((await snapshot(second.page)).numbers, shown.numbers);
+  assert.deepEqual((await state(second.page)).case, (await state(page)).case);
   await second.context.close();
-  // Hostile parameters are ignored as numbers, never inserted as HTML.
+  // Hostile parameters go to the core as text and into inputs' values,
+  // never in as HTML; the rejected ones stay in their boxes, marked.
   const hostile = await openPage(browser, `${srv.url}?xi=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E&mode=evil&mu=0.2`);
   assert.equal(await hostile.page.locator("img").count(), 0);
-  assert.equal(await hostile.page.inputValue("#in-xi"), "1");
+  assert.equal(await hostile.page.inputValue("#in-xi"), "<img src=x onerror=alert(1)>");
+  assert.equal(await hostile.page.getAttribute("#in-xi", "aria-invalid"), "true");
+  assert.match(await text(hostile.page, "#msg-xi"), /creepage\.longitudinal: .* is not a number/);
   assert.equal(await hostile.page.inputValue("#contact-mode"), "shape");
   assert.equal(await hostile.page.inputValue("#in-mu"), "0.2");
+  assert.match(await text(hostile.page, "#status"), /URL values rejected: mode, xi .*results shown are for the case without them \(preset values\)/);
+  const hc = (await state(hostile.page)).case;
+  assert.equal(hc.creepage.longitudinal, 0.001, "the preset's value is used");
+  assert.equal(hc.friction, 0.2);
   assert.deepEqual(hostile.problems, []);
   await hostile.context.close();
   await context.close();
@@ -202,9 +276,12 @@ test("the exact theory runs in a worker with progress, joins the table and curve
   assert.equal(await page.isVisible("#panel-exact"), true);
   await page.waitForFunction(() => /done/.test(document.getElementById("exact-status").textContent), null, { timeout: 60000 });
   const table = await forcesTable(page);
-  assert.ok("Exact theory (Kalker)" in table, "the exact theory has a row in the forces table");
-  const exactFx = Number(table["Exact theory (Kalker)"][0]);
-  const fastsimFx = Number(table.FASTSIM[0]);
+  assert.ok(EXACT in table, "the exact theory has a row in the forces table");
+  const exactFx = Number(table[EXACT][0]);
+  const fastsimFx = Number(table[FASTSIM][0]);
+  assert.equal(await page.evaluate(() => document.getElementById("exact-progress").value), 1);
+  assert.equal(await page.isVisible("#show-exact"), true, "the exact model's toggle while the exact theory is on");
+  assert.equal((await state(page)).case.exact.n, 20);
   assert.ok(exactFx < 0 && Math.abs(exactFx / fastsimFx - 1) < 0.2, `exact ${exactFx} kN vs FASTSIM ${fastsimFx} kN`);
   assert.ok(await distinctColours(page, "exact-canvas") > 6, "the exact map is drawn");
   // A change cancels the running job and starts a new one; the page keeps
@@ -213,7 +290,7 @@ test("the exact theory runs in a worker with progress, joins the table and curve
   await setInput(page, "xi", 4);
   assert.ok(Date.now() - t0 < 1000, "the page did not freeze");
   await page.waitForFunction(() => /done/.test(document.getElementById("exact-status").textContent), null, { timeout: 60000 });
-  const after = Number((await forcesTable(page))["Exact theory (Kalker)"][0]);
+  const after = Number((await forcesTable(page))[EXACT][0]);
   assert.notEqual(after, exactFx);
   // The discretisation select goes into the case and the URL. At small
   // creepage (0.5 per mille, nearly linear theory) the two schemes differ
@@ -223,7 +300,7 @@ test("the exact theory runs in a worker with progress, joins the table and curve
     await change();
     await page.waitForFunction(() => !/done/.test(document.getElementById("exact-status").textContent), null, { timeout: 60000 });
     await page.waitForFunction(() => /done/.test(document.getElementById("exact-status").textContent), null, { timeout: 60000 });
-    return Number((await forcesTable(page))["Exact theory (Kalker)"][0]);
+    return Number((await forcesTable(page))[EXACT][0]);
   };
   const second = await settled(() => setInput(page, "xi", 0.5));
   const first = await settled(() => page.selectOption("#exact-scheme", "first_order"));
@@ -241,6 +318,14 @@ test("embed mode shows one panel without chrome", async () => {
   }
   assert.ok(await distinctColours(page, "map-canvas") > 6);
   await context.close();
+  for (const [name, query] of [["curves", "&dir=combined&max=6&eta=1&phi=0.3"], ["contact", ""], ["kalker", ""], ["forces", ""], ["equations", ""], ["exact", "&exact=1&exactn=12"]]) {
+    const e = await openPage(browser, `${srv.url}?embed=${name}${query}`, { viewport: { width: 640, height: 520 } });
+    assert.equal(await e.page.isVisible(`#panel-${name}`), true, `${name} embedded`);
+    assert.equal(await e.page.isVisible("#inputs"), false);
+    assert.match(e.page.url(), new RegExp(`embed=${name}`), "the URL keeps the embed");
+    assert.deepEqual(e.problems, [], name);
+    await e.context.close();
+  }
 });
 
 test("exports carry the numbers of railcontact eval on the same case, and import restores it", async () => {
@@ -252,10 +337,10 @@ test("exports carry the numbers of railcontact eval on the same case, and import
   const report = JSON.parse(execFileSync(CLI, ["eval", "-"], { input: caseText }).toString());
   const table = await forcesTable(page);
   const close = (shown, value) => Math.abs(Number(shown) - value) <= 1e-3 * Math.abs(value) + 1e-9;
-  assert.ok(close(table["Linear theory (Kalker)"][0], report.linear.fx / 1e3), "linear Fx");
+  assert.ok(close(table[LINEAR][0], report.linear.fx / 1e3), "linear Fx");
   assert.ok(close(table["Vermeulen-Johnson"][1], report.laws.vermeulen_johnson.fy / 1e3), "VJ Fy");
   assert.ok(close(table["Polach 2005"][0], report.laws.polach2005.fx / 1e3), "Polach 2005 Fx");
-  assert.ok(close(table.FASTSIM[1], report.fastsim.fy / 1e3), "FASTSIM Fy");
+  assert.ok(close(table[FASTSIM][1], report.fastsim.fy / 1e3), "FASTSIM Fy");
   assert.ok(close(await text(page, "#out-a"), report.contact.a * 1e3), "semi-axis a");
   // Curves CSV: one column per model; the map CSV: one line per element.
   const [csvDl] = await Promise.all([page.waitForEvent("download"), page.click("#export-curves-csv")]);
@@ -274,6 +359,29 @@ test("exports carry the numbers of railcontact eval on the same case, and import
   imported.creepage.longitudinal = 0.004;
   await page.setInputFiles("#import-json", { name: "case.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(imported)) });
   await page.waitForFunction(() => document.getElementById("in-xi").value === "4");
+  assert.equal(await text(page, "#preset-note"), "Imported case.");
+  // A section the page has no input for is kept, used, named in the note
+  // and exported again.
+  imported.laws = { polach2005: { k_a: 0.3, k_s: 0.1, a_ratio: 0.4, b: 0.6 } };
+  await page.setInputFiles("#import-json", { name: "case.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(imported)) });
+  await page.waitForFunction(() => /kA = 0\.3/.test(document.getElementById("preset-note").textContent));
+  await frames(page);
+  const [againDl] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
+  const again = JSON.parse(await readFile(await againDl.path(), "utf8"));
+  assert.deepEqual(again.laws, imported.laws);
+  const report2 = JSON.parse(execFileSync(CLI, ["eval", "-"], { input: JSON.stringify(again) }).toString());
+  assert.ok(close((await forcesTable(page))["Polach 2005"][0], report2.laws.polach2005.fx / 1e3), "Polach 2005 Fx with the imported kA, kS");
+  // A file the CLI rejects: the status line names the field, the input
+  // is marked, the case stays.
+  const keep = (await state(page)).case;
+  imported.normal_load = -1;
+  await page.setInputFiles("#import-json", { name: "bad.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(imported)) });
+  await page.waitForFunction(() => /Not imported/.test(document.getElementById("status").textContent));
+  assert.match(await text(page, "#status"), /normal_load = -1 is out of range/);
+  assert.equal(await page.getAttribute("#in-load", "aria-invalid"), "true");
+  assert.deepEqual((await state(page)).case, keep);
+  await page.setInputFiles("#import-json", { name: "bad.json", mimeType: "application/json", buffer: Buffer.from("{not json") });
+  await page.waitForFunction(() => /Not imported \(case\)/.test(document.getElementById("status").textContent));
   await context.close();
 });
 
@@ -300,9 +408,9 @@ test("first complete render and page weight (printed)", async () => {
   }
   renders.sort((a, b) => a - b);
   let gz = 0;
-  for (const f of ["index.html", "app.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"]) {
+  for (const f of ["index.html", "app.js", "exact-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"]) {
     gz += gzipSync(await readFile(path.join(ROOT, "www", f)), { level: 9 }).length;
   }
-  console.log(`# first complete render: median ${renders[2].toFixed(0)} ms of 5 loads; page weight ${(gz / 1024).toFixed(1)} KiB gzip (HTML, JS, CSS, wasm)`);
+  console.log(`# first complete render: median ${renders[2].toFixed(0)} ms of 5 loads; page weight ${(gz / 1024).toFixed(1)} KiB gzip (HTML, JS, worker, CSS, wasm)`);
   assert.ok(gz > 0);
 });
