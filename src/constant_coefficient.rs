@@ -43,6 +43,7 @@
 use crate::contact::Contact;
 use crate::creepage::{Creepage, LeftRight, WheelsetCreepages};
 use crate::error::InputError;
+use crate::fmath::Libm;
 use crate::limits;
 use crate::linear::CreepForces;
 use serde::{Deserialize, Serialize};
@@ -154,7 +155,7 @@ pub fn creep_force_constant_coefficient(
         fy: -k.f22 * eta - k.f23 * phi,
         mz: k.f23 * eta - k.f33 * phi,
     };
-    let magnitude = unlimited.fx.hypot(unlimited.fy);
+    let magnitude = unlimited.fx.hypot_libm(unlimited.fy);
     let limit = mu * n;
     // Coulomb: |F| <= mu N (seed 002 sec. III).
     let (forces, in_adhesion) = if magnitude <= limit {
@@ -174,7 +175,7 @@ pub fn creep_force_constant_coefficient(
         forces,
         unlimited,
         adhesion_demand: magnitude / n,
-        adhesion_used: forces.fx.hypot(forces.fy) / n,
+        adhesion_used: forces.fx.hypot_libm(forces.fy) / n,
         in_adhesion,
     })
 }
@@ -240,7 +241,7 @@ mod tests {
         let k = ConstantCoefficients::seed004();
         let c = Creepage::new(1e-3, 1e-3, 0.0).unwrap();
         let r = creep_force_constant_coefficient(&k, &c, 1e5, 1e-4).unwrap();
-        assert!((r.forces.fx.hypot(r.forces.fy) - 10.0).abs() < 1e-9);
+        assert!((r.forces.fx.hypot_libm(r.forces.fy) - 10.0).abs() < 1e-9);
         assert!(!r.in_adhesion);
         assert!((r.adhesion_used - 1e-4).abs() < 1e-15);
         let e = creep_force_constant_coefficient(&k, &c, 1e5, 0.0).unwrap_err();

@@ -155,7 +155,8 @@ impl Contact {
     ///
     /// # Errors
     /// As [`Contact::new`]; also `kalker.c11` (`c22`, `c23`, `c33`) for a
-    /// coefficient out of 0 < c11, c22 <= 1e4 or 0 <= c23, c33 <= 1e4.
+    /// coefficient out of 0 < c11, c22 <= 1e4 or 0 <= c23, c33 <= 1e4
+    /// (c23 = 0: no coupling of spin and lateral force).
     pub fn with_coefficients(
         material: Material,
         ellipse: ContactEllipse,

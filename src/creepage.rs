@@ -74,6 +74,7 @@
 //! ```
 
 use crate::error::InputError;
+use crate::fmath::Libm;
 use crate::limits::{self, Limit};
 use serde::{Deserialize, Serialize};
 
@@ -213,8 +214,8 @@ pub fn lateral_creepage_both_families(eta0: f64, gamma: f64) -> Result<(f64, f64
 
 fn lateral_family_apply(eta0: f64, gamma: f64, family: LateralFamily) -> f64 {
     match family {
-        LateralFamily::Cosine => eta0 * gamma.cos(), // seed 001 eq. 21
-        LateralFamily::InverseCosine => eta0 / gamma.cos(), // seed 001 eq. 23
+        LateralFamily::Cosine => eta0 * gamma.cos_libm(), // seed 001 eq. 21
+        LateralFamily::InverseCosine => eta0 / gamma.cos_libm(), // seed 001 eq. 23
     }
 }
 
@@ -485,7 +486,7 @@ fn check_wheelset(k: &WheelsetKinematics) -> Result<Checked, InputError> {
             let d = |dr| Term::new(dr, &WHEELSET_LATERAL_DISPLACEMENT, y);
             (
                 [d(lambda * y), d(-lambda * y)],
-                Some(Term::new(lambda.atan(), &WHEELSET_CONICITY, lambda)),
+                Some(Term::new(lambda.atan_libm(), &WHEELSET_CONICITY, lambda)),
             )
         }
         RollingRadii::Given(d) => {
@@ -600,7 +601,7 @@ fn wheelset_creepages(
             Some(f) => lateral_family_apply(eta0, g.value, f),
         };
         // Spin (seed 000 eq. 4.16; seed 003 eqs. 7-8 at t = 0).
-        let (sin, cos) = g.value.sin_cos();
+        let (sin, cos) = (g.value.sin_libm(), g.value.cos_libm());
         let phi_terms = [
             Term {
                 value: -sign * sin / s.r0,
@@ -690,10 +691,10 @@ pub fn yaw_angle_range_in_curve(
     let ap = limits::AXLE_SPACING.check(axle_spacing)?;
     let r = limits::YAW_RANGE_CURVE_RADIUS.check(curve_radius)?;
     let y = limits::YAW_RANGE_LATERAL_DISPLACEMENT.check(lateral_displacement)?;
-    let alpha_c = (ap / (2.0 * r)).asin(); // seed 003 eq. 2
+    let alpha_c = (ap / (2.0 * r)).asin_libm(); // seed 003 eq. 2
     let arg = (ap * ap + 2.0 * r * y - y * y) / (2.0 * r * ap); // seed 003 eq. 2
     let arg = limits::YAW_RANGE_SINE.check(arg)?;
-    Ok((alpha_c, arg.asin()))
+    Ok((alpha_c, arg.asin_libm()))
 }
 
 /// Inputs of seed 003's curve creepages (eqs. 3-8), in the seed's own
@@ -765,17 +766,19 @@ pub fn creepage_in_curve_seed003(
     let a_v = SEED003_YAW_RATE.check(input.yaw_rate)?;
     let ycv = SEED003_LATERAL_VELOCITY.check(input.lateral_velocity)?;
     let th = v * t / r;
-    let (s, c) = th.sin_cos();
+    let (s, c) = (th.sin_libm(), th.cos_libm());
     // seed 003 eq. 3 (left) and eq. 4 (right)
-    let xi_l = (1.0 - (r + g * yc) / r) * a_s.cos() + ((yc + ec) * c - (r + g * yc) * s) * a_v / v;
-    let xi_r = (1.0 - (r - g * yc) / r) * a_s.cos() + ((yc - ec) * c - (r - g * yc) * s) * a_v / v;
+    let xi_l =
+        (1.0 - (r + g * yc) / r) * a_s.cos_libm() + ((yc + ec) * c - (r + g * yc) * s) * a_v / v;
+    let xi_r =
+        (1.0 - (r - g * yc) / r) * a_s.cos_libm() + ((yc - ec) * c - (r - g * yc) * s) * a_v / v;
     // seed 003 eqs. 5-6, reconstructable part only (see docs)
-    let eta0 = -a_s.sin() + a_s.cos() * ycv / v;
-    let eta_l = eta0 * (th + g).cos();
-    let eta_r = eta0 * (th - g).cos();
+    let eta0 = -a_s.sin_libm() + a_s.cos_libm() * ycv / v;
+    let eta_l = eta0 * (th + g).cos_libm();
+    let eta_r = eta0 * (th - g).cos_libm();
     // seed 003 eq. 7 (left) and eq. 8 (right)
-    let phi_l = -g.sin() / r + (g + th).cos() * a_v / v;
-    let phi_r = g.sin() / r + (g - th).cos() * a_v / v;
+    let phi_l = -g.sin_libm() / r + (g + th).cos_libm() * a_v / v;
+    let phi_r = g.sin_libm() / r + (g - th).cos_libm() * a_v / v;
     finish((xi_l, eta_l, phi_l), (xi_r, eta_r, phi_r), None)
 }
 
@@ -859,7 +862,7 @@ pub fn creepage_from_wheel_speeds(
         // Longitudinal: xi = (V -+ l0 psi' - omega r) / V (our sign; = -seed 002 eqs. 4/10).
         let xi = (v - sign * l0 * pd - w * r) / v;
         // Spin: (omega_wheel . n) / V (module docs).
-        let (sin, cos) = g.sin_cos();
+        let (sin, cos) = (g.sin_libm(), g.cos_libm());
         let phi = (-sign * w * sin + pd * cos) / v;
         Ok(Creepage {
             longitudinal: computed(

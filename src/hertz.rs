@@ -27,6 +27,7 @@
 
 use crate::elliptic::{ellip_d, ellip_k};
 use crate::error::{out_of_range, InputError};
+use crate::fmath::Libm;
 use crate::limits;
 use crate::material::Material;
 use serde::{Deserialize, Serialize};
@@ -117,7 +118,7 @@ impl ContactEllipse {
     pub fn scaled_to_load(&self, from_load: f64, to_load: f64) -> Result<Self, InputError> {
         let n0 = limits::NORMAL_LOAD.check(from_load)?;
         let n1 = limits::NORMAL_LOAD.check(to_load)?;
-        let s = (n1 / n0).cbrt();
+        let s = (n1 / n0).cbrt_libm();
         ContactEllipse::new(self.a * s, self.b * s)
     }
 }
@@ -171,9 +172,9 @@ pub struct ContactRadii {
 /// With D = (K - E)/m this is B/A = (K - D) / (mc D), which has no
 /// cancellation anywhere in 0 < mc <= 1 (B/A = 1 at mc = 1).
 fn log_curvature_ratio(t: f64) -> f64 {
-    let mc = (2.0 * t).exp();
+    let mc = (2.0 * t).exp_libm();
     let d = ellip_d(mc);
-    ((ellip_k(mc) - d) / (mc * d)).ln()
+    ((ellip_k(mc) - d) / (mc * d)).ln_libm()
 }
 
 /// Solves B/A = ratio >= 1 for the axis ratio b/a <= 1 (minor over major).
@@ -186,15 +187,15 @@ fn axis_ratio_from_curvature_ratio(ratio: f64) -> f64 {
     if ratio <= 1.0 {
         return 1.0; // the circle, exactly
     }
-    let target = ratio.ln();
+    let target = ratio.ln_libm();
     let f = |t: f64| log_curvature_ratio(t) - target;
-    let (mut lo, mut hi) = (1e-4f64.ln(), 0.0f64); // f(lo) > 0 >= f(hi)
-                                                   // Start from b/a ~ (A/B)^(2/3) (the small-eccentricity trend).
+    let (mut lo, mut hi) = (1e-4f64.ln_libm(), 0.0f64); // f(lo) > 0 >= f(hi)
+                                                        // Start from b/a ~ (A/B)^(2/3) (the small-eccentricity trend).
     let mut t = (-2.0 / 3.0 * target).max(lo);
     for _ in 0..100 {
         let ft = f(t);
         if ft == 0.0 {
-            return t.exp();
+            return t.exp_libm();
         }
         if ft > 0.0 {
             lo = t;
@@ -213,7 +214,7 @@ fn axis_ratio_from_curvature_ratio(ratio: f64) -> f64 {
             break;
         }
     }
-    t.exp()
+    t.exp_libm()
 }
 
 /// Size of the ellipse from the axis ratio k = minor/major <= 1, the
@@ -225,7 +226,7 @@ fn axis_ratio_from_curvature_ratio(ratio: f64) -> f64 {
 /// (2 pi E* a).
 fn size_from_axis_ratio(k: f64, c_min: f64, n: f64, estar: f64) -> (f64, f64, f64) {
     let mc = k * k;
-    let major = (3.0 * n * ellip_d(mc) / (2.0 * PI * estar * c_min)).cbrt();
+    let major = (3.0 * n * ellip_d(mc) / (2.0 * PI * estar * c_min)).cbrt_libm();
     let approach = 3.0 * n * ellip_k(mc) / (2.0 * PI * estar * major);
     (major, k * major, approach)
 }
@@ -459,7 +460,7 @@ pub fn hertz_ellipse_from_shape(
     let c_min = s / (1.0 + g);
     let c_max = s - c_min;
     // a^3 = 3 N D / (2 pi E* C_min) = 3 N (D + (K - D)/mc) / (2 pi E* (A + B)).
-    let major = (3.0 * n * (d + (kk - d) / mc) / (2.0 * PI * estar * s)).cbrt();
+    let major = (3.0 * n * (d + (kk - d) / mc) / (2.0 * PI * estar * s)).cbrt_libm();
     let mut minor = k * major;
     // At the ends of its range (b/a = 0.01 or 100) the ratio must read back
     // within it from the semi-axes (b / a), not an ulp outside.
@@ -506,7 +507,7 @@ mod tests {
             let res = if r == 1.0 {
                 0.0
             } else {
-                log_curvature_ratio(k.ln()) - r.ln()
+                log_curvature_ratio(k.ln_libm()) - r.ln_libm()
             };
             assert!(res.abs() < 1e-14, "B/A = {r}: residual {res:e}");
             r *= 1.05;

@@ -60,6 +60,7 @@
 
 use crate::elliptic::{carlson_rd, carlson_rf};
 use crate::error::InputError;
+use crate::fmath::Libm;
 use crate::limits::{self, Limit};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -542,15 +543,15 @@ fn asymptote(k: usize, side: Side, g: f64, nu: f64) -> f64 {
     match side {
         Side::LongRolling => {
             // Kalker 1990, Table E3 asymptotes (as in CONTACT m_hertz.f90).
-            let l = (16.0 / (g * g)).ln();
-            let ln4 = 4.0_f64.ln();
+            let l = (16.0 / (g * g)).ln_libm();
+            let ln4 = 4.0_f64.ln_libm();
             match k {
                 0 => 2.0 * PI / ((l - 2.0 * nu) * g) * (1.0 + (3.0 - ln4) / (l - 2.0 * nu)),
                 1 => {
                     let d = (1.0 - nu) * l + 2.0 * nu;
                     2.0 * PI / (d * g) * (1.0 + (1.0 - nu) * (3.0 - ln4) / d)
                 }
-                2 => 2.0 * PI / (3.0 * g.powf(1.5) * ((1.0 - nu) * l - 2.0 + 4.0 * nu)),
+                2 => 2.0 * PI / (3.0 * g.powf_libm(1.5) * ((1.0 - nu) * l - 2.0 + 4.0 * nu)),
                 // Seed 003 (after eq. 11) with L = ln(16/g^2): unverified.
                 _ => PI / 4.0 * (1.0 - nu * (l - 2.0) / ((1.0 - nu) * l - 2.0 + 4.0 * nu)),
             }
@@ -559,7 +560,7 @@ fn asymptote(k: usize, side: Side, g: f64, nu: f64) -> f64 {
             // Kalker 1990, Table E3 asymptotes (as in CONTACT m_hertz.f90).
             0 => PI * PI / (4.0 * (1.0 - nu)),
             1 => PI * PI / 4.0,
-            2 => PI * g.sqrt() / (3.0 * (1.0 - nu)) * (1.0 + nu * ((16.0 / g).ln() - 5.0)),
+            2 => PI * g.sqrt() / (3.0 * (1.0 - nu)) * (1.0 + nu * ((16.0 / g).ln_libm() - 5.0)),
             // Strip theory limit; = seed 003's c33 formula simplified.
             _ => PI * PI / (16.0 * (1.0 - nu) * g),
         },
@@ -582,10 +583,10 @@ struct TableSplines {
 fn row_in_order(i: usize) -> (f64, &'static TableRow) {
     if i < 10 {
         let r = &TABLE_B_OVER_A[9 - i];
-        (r.g.ln(), r)
+        (r.g.ln_libm(), r)
     } else {
         let r = &TABLE_A_OVER_B[18 - i];
-        (-r.g.ln(), r)
+        (-r.g.ln_libm(), r)
     }
 }
 
@@ -602,7 +603,7 @@ fn splines() -> &'static TableSplines {
             t.s[i] = s;
             for j in 0..3 {
                 for (k, c) in r.column(j).into_iter().enumerate() {
-                    t.y[3 * k + j][i] = c.ln();
+                    t.y[3 * k + j][i] = c.ln_libm();
                 }
             }
         }
@@ -657,13 +658,13 @@ fn spline_eval(t: &TableSplines, n: usize, s: f64) -> (f64, f64) {
 /// dc/ds at b/a inside the table (exact printed values at a row).
 fn columns(b_over_a: f64) -> ([[f64; 3]; 4], [[f64; 3]; 4]) {
     let t = splines();
-    let s = b_over_a.ln().clamp(t.s[0], t.s[NODES - 1]);
+    let s = b_over_a.ln_libm().clamp(t.s[0], t.s[NODES - 1]);
     let mut val = [[0.0; 3]; 4];
     let mut der = [[0.0; 3]; 4];
     for k in 0..4 {
         for j in 0..3 {
             let (lnc, dlnc) = spline_eval(t, 3 * k + j, s);
-            let c = lnc.exp();
+            let c = lnc.exp_libm();
             val[k][j] = c;
             der[k][j] = c * dlnc;
         }
@@ -711,8 +712,8 @@ fn table_method(b_over_a: f64, nu: f64) -> [f64; 4] {
         let slope_table = sign * combine_nu(nu, der[k]) / c_edge;
         let a_edge = asymptote(k, side, G_EDGE, nu);
         let h: f64 = 1e-5;
-        let slope_asym = (asymptote(k, side, G_EDGE * h.exp(), nu).ln()
-            - asymptote(k, side, G_EDGE * (-h).exp(), nu).ln())
+        let slope_asym = (asymptote(k, side, G_EDGE * h.exp_libm(), nu).ln_libm()
+            - asymptote(k, side, G_EDGE * (-h).exp_libm(), nu).ln_libm())
             / (2.0 * h);
         let r1 = c_edge / a_edge;
         let beta = r1 * (slope_table - slope_asym) - (r1 - 1.0);

@@ -70,6 +70,7 @@
 //! | [`limits`] | the one table of input ranges, defaults, units, labels |
 //! | [`error`] | typed input errors naming the field as the case writes it |
 //! | [`material`] | elastic constants G, E, nu |
+//! | [`fmath`] | the elementary functions, one implementation on every target |
 //! | [`elliptic`] | complete elliptic integrals K, E, D (Carlson) |
 //! | [`hertz`] | the normal problem: contact ellipse and pressure |
 //! | [`kalker`] | creepage coefficients c11, c22, c23, c33 |
@@ -100,6 +101,7 @@ pub mod elliptic;
 pub mod error;
 pub mod exact;
 pub mod fastsim;
+pub mod fmath;
 pub mod hertz;
 // Kalker's table prints 3.14 as a coefficient, which is not pi.
 #[allow(clippy::approx_constant)]

@@ -8,6 +8,7 @@
 //! FASTSIM's rows are its strips (nx elements each, dx per strip); the
 //! exact theory's are the grid rows inside the ellipse (dx = 2a/n).
 
+use crate::fmath::Libm;
 use serde::{Deserialize, Serialize};
 
 /// A contact patch cut into elements, with each element's state.
@@ -203,7 +204,7 @@ impl ElementMap {
             px: self.px[k],
             py: self.py[k],
             traction_ratio: if bound > 0.0 {
-                self.px[k].hypot(self.py[k]) / bound
+                self.px[k].hypot_libm(self.py[k]) / bound
             } else {
                 0.0
             },

@@ -24,6 +24,7 @@ use crate::case::{parse_case, ExactReport, Report};
 use crate::error::InputError;
 use crate::exact::ExactOptions;
 use crate::fastsim::FastsimOptions;
+use crate::fmath::Libm;
 use crate::laws::LawParams;
 use crate::limits::{self, Limit};
 use crate::map::Element;
@@ -236,7 +237,7 @@ pub fn inputs() -> Vec<InputMeta> {
             let l = p.limit;
             let d = l.display?;
             let (lo, hi) = if d.log {
-                (d.slider_min.log10(), d.slider_max.log10())
+                (d.slider_min.log10_libm(), d.slider_max.log10_libm())
             } else {
                 (d.slider_min, d.slider_max)
             };
@@ -266,7 +267,7 @@ fn page_input(field: &str) -> Option<&'static PageInput> {
 /// The power of ten of a display factor (every factor of the table is one:
 /// 1, 1e3, 1e-3, 1e9).
 fn decade(factor: f64) -> i32 {
-    factor.log10().round() as i32
+    factor.log10_libm().round() as i32
 }
 
 /// Splits a decimal number's text into mantissa text and exponent, or None
@@ -400,7 +401,7 @@ pub fn slider_text(field: &str, position: f64) -> Option<String> {
         return None;
     }
     let v = if d.log {
-        10f64.powf(position)
+        10f64.powf_libm(position)
     } else {
         position
     };
@@ -408,7 +409,7 @@ pub fn slider_text(field: &str, position: f64) -> Option<String> {
     let text = if d.log {
         format!("{:.3e}", v)
     } else {
-        let decimals = (-d.step.log10()).ceil().max(0.0) as usize;
+        let decimals = (-d.step.log10_libm()).ceil().max(0.0) as usize;
         format!("{v:.decimals$}")
     };
     let back: f64 = text.parse().ok()?;
@@ -421,7 +422,7 @@ pub fn slider_position(field: &str, text: &str) -> Option<f64> {
     let d = page_input(field)?.limit.display?;
     let v = parse_shifted(text.trim(), 0)?;
     if d.log {
-        (v > 0.0).then(|| v.log10())
+        (v > 0.0).then(|| v.log10_libm())
     } else {
         Some(v)
     }
@@ -1006,7 +1007,7 @@ pub fn view(report: &Report, exact: Option<&ExactReport>) -> View {
                 report.linear.fx,
                 report.linear.fy,
                 Some(report.linear.mz),
-                report.linear.fx.hypot(report.linear.fy) / mu_n,
+                report.linear.fx.hypot_libm(report.linear.fy) / mu_n,
             )),
             ModelKind::Law(_) => {
                 if let Some(l) = report.laws.get(m.key) {

@@ -83,6 +83,7 @@
 
 use crate::elliptic::carlson_rd;
 use crate::error::{check_closed, out_of_range, InputError};
+use crate::fmath::Libm;
 use crate::hertz::ContactEllipse;
 use crate::limits;
 use serde::{Deserialize, Serialize};
@@ -209,13 +210,13 @@ fn tanh_sinh(len: f64, f: impl Fn(f64, f64) -> f64) -> f64 {
     let mut sum = 0.0;
     for j in -N..=N {
         let t = f64::from(j) * H;
-        let u = 0.5 * PI * t.sinh();
-        let cu = u.cosh();
+        let u = 0.5 * PI * t.sinh_libm();
+        let cu = u.cosh_libm();
         // Distances to the lower and upper ends, without cancellation:
         // 1 + tanh u = e^u / cosh u, 1 - tanh u = e^-u / cosh u.
-        let lower = half * u.exp() / cu;
-        let upper = half * (-u).exp() / cu;
-        let w = half * 0.5 * PI * t.cosh() / (cu * cu);
+        let lower = half * u.exp_libm() / cu;
+        let upper = half * (-u).exp_libm() / cu;
+        let w = half * 0.5 * PI * t.cosh_libm() / (cu * cu);
         if lower <= 0.0 || upper <= 0.0 {
             continue;
         }
@@ -249,17 +250,17 @@ fn chi_xx_over_p0(a: f64, b: f64, x: f64) -> f64 {
         return inside;
     }
     let (theta_max, outside) = if xi < 1.0 {
-        (xi.asin(), false)
+        (xi.asin_libm(), false)
     } else {
         (0.5 * PI, true)
     };
     let integral = tanh_sinh(theta_max, |th, d| {
-        let s_th = th.sin();
+        let s_th = th.sin_libm();
         // X - a sin(theta), exact in the distance d to the upper end.
         let gap = if outside {
-            (xx - a) + 2.0 * a * (0.5 * d).sin().powi(2)
+            (xx - a) + 2.0 * a * (0.5 * d).sin_libm().powi(2)
         } else {
-            2.0 * a * (theta_max - 0.5 * d).cos() * (0.5 * d).sin()
+            2.0 * a * (theta_max - 0.5 * d).cos_libm() * (0.5 * d).sin_libm()
         };
         let s2 = gap * (xx + a * s_th) + b * b * s_th * s_th;
         let s = s2.sqrt();

@@ -5,6 +5,7 @@ use crate::case::{Case, Problem};
 use crate::creepage::Creepage;
 use crate::error::InputError;
 use crate::fastsim::{fastsim_curve, FastsimSolver};
+use crate::fmath::Libm;
 use crate::laws::creep_force_law;
 use crate::limits::{self, Limit};
 use crate::linear::creep_force_linear;
@@ -133,7 +134,7 @@ pub fn curve_value(direction: SweepDirection, fx: f64, fy: f64, t: f64, mu_n: f6
     let v = match direction {
         SweepDirection::Longitudinal => -fx / mu_n,
         SweepDirection::Lateral | SweepDirection::Spin => -fy / mu_n,
-        SweepDirection::Combined => fx.hypot(fy) / mu_n * t.signum(),
+        SweepDirection::Combined => fx.hypot_libm(fy) / mu_n * t.signum(),
     };
     // No "-0" in tables and CSV.
     v + 0.0

@@ -558,6 +558,9 @@ function onExactMessage({ data }) {
     }
     hasExact = true;
     exactMapMs = data.ms;
+    // The report of `update` has no exact section (the worker computes
+    // it); its result joins the state for the tests.
+    window.railcontactState = { ...window.railcontactState, exact: data.solution.result };
     paintExact();
     paintView();
     exactProgress(calc.exactStatus(exactMapMs), 0.1);

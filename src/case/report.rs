@@ -10,6 +10,7 @@ use crate::creepage::{dimensionless_spin, WheelsetCreepages};
 use crate::error::InputError;
 use crate::exact::{ExactOptions, ExactResult, ExactSolver};
 use crate::fastsim::{FastsimOptions, FastsimResult, FastsimSolver};
+use crate::fmath::Libm;
 use crate::hertz::ContactEllipse;
 use crate::kalker::{self, KalkerCoefficients, KalkerMethod};
 use crate::laws::creep_force_law;
@@ -132,7 +133,7 @@ impl ExactReport {
             slip_fraction: r.slip_fraction,
             friction_power_per_speed: r.creep_work_per_speed,
             slip_power_sum_per_speed: r.friction_power_per_speed,
-            f_over_mu_n: r.fx.hypot(r.fy) / mu_n,
+            f_over_mu_n: r.fx.hypot_libm(r.fy) / mu_n,
             iterations: r.iterations,
             residual: r.residual,
             converged: r.converged,
@@ -173,7 +174,7 @@ impl FastsimReport {
             mz: r.mz,
             slip_fraction: r.slip_fraction,
             friction_power_per_speed: r.friction_power_per_speed,
-            f_over_mu_n: r.fx.hypot(r.fy) / mu_n,
+            f_over_mu_n: r.fx.hypot_libm(r.fy) / mu_n,
             flexibilities: r.flexibilities,
             options,
         }

@@ -247,10 +247,11 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
         } else {
             segments.join(".")
         };
-        InputError::Invalid {
+        let message = e.into_inner().to_string();
+        count_range_error(&field, &message).unwrap_or(InputError::Invalid {
             field: field.into(),
-            message: e.into_inner().to_string().into(),
-        }
+            message: message.into(),
+        })
     })?;
     let invalid = |field: String, message: String| InputError::Invalid {
         field: field.into(),
@@ -270,6 +271,19 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
         ));
     }
     Ok(case)
+}
+
+/// A grid size or point count given as a number that is not a count
+/// (`2.5`, `-1`, `1e20`): serde refuses it before any range check, so the
+/// error is turned into the range error of the limits table, as the page
+/// gives it, instead of serde's "expected usize".
+fn count_range_error(field: &str, message: &str) -> Option<InputError> {
+    let limit = limits::limit(field).filter(|l| l.integer)?;
+    let number = ["invalid type: floating point `", "invalid value: integer `"]
+        .iter()
+        .find_map(|p| message.strip_prefix(p))?;
+    let value: f64 = number.split('`').next()?.parse().ok()?;
+    Some(limit.error(value))
 }
 
 /// The dotted path of the first array in a JSON value.

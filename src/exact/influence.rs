@@ -48,6 +48,7 @@
 //! function of x alone and cancels in the corner sum, and the form is
 //! finite (0) at x = 0 and free of the cancellation in y + r for y < 0.
 
+use crate::fmath::Libm;
 use std::f64::consts::FRAC_1_PI;
 
 /// Kernel row length for a grid of `n` elements per side: offsets
@@ -62,7 +63,7 @@ fn x_asinh(x: f64, y: f64) -> f64 {
     if x == 0.0 {
         0.0
     } else {
-        x * (y / x.abs()).asinh()
+        x * (y / x.abs()).asinh_libm()
     }
 }
 
@@ -80,7 +81,7 @@ pub(crate) fn rectangle_coefficients(x: f64, y: f64, wx: f64, wy: f64, nu: f64) 
             let s = sx * sy;
             let xa = x_asinh(cx, cy); // primitive of y^2/r^3
             let ya = x_asinh(cy, cx); // primitive of x^2/r^3
-            let r = cx.hypot(cy);
+            let r = cx.hypot_libm(cy);
             axx += s * ((1.0 - nu) * xa + ya);
             ayy += s * (xa + (1.0 - nu) * ya);
             axy += s * (-nu * r);
@@ -230,7 +231,7 @@ mod tests {
             for j in 0..m {
                 let xs = x - 0.5 * wx + (i as f64 + 0.5) * wx / m as f64;
                 let ys = y - 0.5 * wy + (j as f64 + 0.5) * wy / m as f64;
-                let r = xs.hypot(ys);
+                let r = xs.hypot_libm(ys);
                 let w = wx * wy / (m * m) as f64;
                 s[0] += w * ((1.0 - nu) / r + nu * xs * xs / r.powi(3));
                 s[1] += w * nu * xs * ys / r.powi(3);
@@ -260,7 +261,7 @@ mod tests {
         // 4 ln(1 + sqrt 2) (Love 1929 / Johnson 1985, ch. 3, uniform pressure on a
         // square); x^2/r^3 and y^2/r^3 give half of it each.
         let c = rectangle_coefficients(0.0, 0.0, 1.0, 1.0, 0.25);
-        let i1 = 4.0 * (1.0 + 2f64.sqrt()).ln();
+        let i1 = 4.0 * (1.0 + 2f64.sqrt()).ln_libm();
         assert!((c[0] - (0.75 * i1 + 0.25 * 0.5 * i1)).abs() < 1e-12);
         assert!((c[0] - c[2]).abs() < 1e-12);
         assert!(c[1].abs() < 1e-12);

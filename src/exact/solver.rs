@@ -2,6 +2,7 @@
 //! docs of [`crate::exact`] for the equations).
 
 use super::influence::{row_len, RollingKernel};
+use crate::fmath::Libm;
 
 /// Sum over one row of sources: (sum kxx qx + kxy qy, sum kxy qx + kyy qy),
 /// four independent accumulators per component so that the compiler can
@@ -83,13 +84,13 @@ pub(crate) fn element_update(
     if g <= 0.0 {
         return (0.0, 0.0, rx, ry, true);
     }
-    let rn = rx.hypot(ry);
+    let rn = rx.hypot_libm(ry);
     // |q(lambda)| >= |r| / (dmax + lambda): lambda0 below keeps f >= 0.
     let mut lam = (rn / g - d1.max(d2)).max(0.0);
     for _ in 0..30 {
         let (e1, e2) = (1.0 / (d1 + lam), 1.0 / (d2 + lam));
         let (q1, q2) = (rx * e1, ry * e2);
-        let qn = q1.hypot(q2);
+        let qn = q1.hypot_libm(q2);
         let f = qn - g;
         // d|q|/dlambda = -(q1^2 e1 + q2^2 e2) / |q|
         let df = -(q1 * q1 * e1 + q2 * q2 * e2) / qn;
@@ -103,7 +104,7 @@ pub(crate) fn element_update(
     let (e1, e2) = (1.0 / (d1 + lam), 1.0 / (d2 + lam));
     let (mut q1, mut q2) = (-rx * e1, -ry * e2);
     // Put q exactly on the bound (Newton leaves a relative 1e-14).
-    let qn = q1.hypot(q2);
+    let qn = q1.hypot_libm(q2);
     if qn > 0.0 {
         q1 *= g / qn;
         q2 *= g / qn;
@@ -219,7 +220,7 @@ pub(crate) fn sweep(k: &RollingKernel, g: &mut Grid<'_>) -> f64 {
                 }
             }
             let (dx, dy) = (qx - ox, qy - oy);
-            max_change = max_change.max(dx.hypot(dy));
+            max_change = max_change.max(dx.hypot_libm(dy));
             g.qx[e] = qx;
             g.qy[e] = qy;
             g.sx[e] = slx;
@@ -257,7 +258,7 @@ pub(crate) fn corrected_rigid_slip(
             let e = jy * n + ix;
             let (cx, cy) = kernel_sum((&k.cxx, &k.cxy, &k.cyy), n, lo, hi, q.0, q.1, ix, jy);
             let (cx, cy) = (w0.0[e] + cx, w0.1[e] + cy);
-            change = change.max((cx - w.0[e]).hypot(cy - w.1[e]));
+            change = change.max((cx - w.0[e]).hypot_libm(cy - w.1[e]));
             w.0[e] = cx;
             w.1[e] = cy;
         }
@@ -292,7 +293,11 @@ mod tests {
     #[test]
     fn row_dot_matches_the_plain_sum() {
         let n = 11;
-        let v = |s: f64| (0..n).map(|i| (i as f64 * s).sin()).collect::<Vec<_>>();
+        let v = |s: f64| {
+            (0..n)
+                .map(|i| (i as f64 * s).sin_libm())
+                .collect::<Vec<_>>()
+        };
         let (a, b, c, x, y) = (v(0.3), v(0.7), v(1.1), v(1.3), v(1.7));
         let (sx, sy) = row_dot(&a, &b, &c, &x, &y);
         let ex: f64 = (0..n).map(|i| a[i] * x[i] + b[i] * y[i]).sum();
@@ -304,10 +309,10 @@ mod tests {
     fn element_update_slips_opposite_to_the_slip_on_the_bound() {
         let (qx, qy, sx, sy, slipping) = element_update(3.0, -1.0, 1.0, 1.6, 0.5);
         assert!(slipping);
-        assert!((qx.hypot(qy) - 0.5).abs() < 1e-14);
+        assert!((qx.hypot_libm(qy) - 0.5).abs() < 1e-14);
         // q anti-parallel to s
         let cross = qx * sy - qy * sx;
-        assert!(cross.abs() < 1e-12 * sx.hypot(sy));
+        assert!(cross.abs() < 1e-12 * sx.hypot_libm(sy));
         assert!(qx * sx + qy * sy < 0.0);
         // s = r + D q
         assert!((sx - (3.0 + qx)).abs() < 1e-14 && (sy - (-1.0 + 1.6 * qy)).abs() < 1e-14);

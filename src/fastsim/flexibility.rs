@@ -59,10 +59,17 @@ pub fn flexibilities_for(
         Flexibility::Three => (l, 0.0),
         Flexibility::One => {
             let c = contact.c();
-            // Kalker 1982 weighted mean (as given in the brief).
-            let den = (xi * xi + eta * eta + c * c * phi * phi).sqrt();
+            // Kalker 1982 weighted mean (as given in the brief). With
+            // c23 = 0 (no spin coupling, L3 infinite) the spin has no
+            // flexibility to weigh in.
+            let (spin2, spin_term) = if l.spin.is_finite() {
+                (c * c * phi * phi, c * phi.abs() * l.spin)
+            } else {
+                (0.0, 0.0)
+            };
+            let den = (xi * xi + eta * eta + spin2).sqrt();
             let single = if den > 0.0 {
-                (xi.abs() * l.longitudinal + eta.abs() * l.lateral + c * phi.abs() * l.spin) / den
+                (xi.abs() * l.longitudinal + eta.abs() * l.lateral + spin_term) / den
             } else {
                 l.longitudinal
             };
@@ -70,7 +77,8 @@ pub fn flexibilities_for(
                 Flexibilities {
                     longitudinal: single,
                     lateral: single,
-                    spin: single,
+                    // Infinite stays infinite: no spin traction at c23 = 0.
+                    spin: if l.spin.is_finite() { single } else { l.spin },
                 },
                 1.0,
             )

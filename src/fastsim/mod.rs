@@ -472,6 +472,29 @@ mod tests {
     }
 
     #[test]
+    fn zero_c23_gives_no_spin_traction_and_no_nan() {
+        let m = Material::from_shear(8.2e10, 0.25).unwrap();
+        let e = ContactEllipse::new(0.006, 0.006).unwrap();
+        let mut k = *contact().kalker();
+        k.c23 = 0.0;
+        let c = Contact::with_coefficients(m, e, k, 1e5, 0.3).unwrap();
+        let mut s = FastsimSolver::new();
+        for flexibility in [Flexibility::Three, Flexibility::One, Flexibility::Blended] {
+            let o = FastsimOptions {
+                flexibility,
+                ..opts(20, 20)
+            };
+            let spin = s.solve(&c, &creep(0.0, 0.0, 2.0), &o).unwrap();
+            assert_eq!((spin.fx, spin.fy), (0.0, 0.0), "{flexibility:?}");
+            let r = s.solve(&c, &creep(1e-3, 1e-3, 2.0), &o).unwrap();
+            for v in [r.fx, r.fy, r.mz, r.friction_power_per_speed] {
+                assert!(v.is_finite(), "{flexibility:?}: {r:?}");
+            }
+            assert!(s.map().sx.iter().chain(&s.map().sy).all(|v| v.is_finite()));
+        }
+    }
+
+    #[test]
     fn pressure_sums_to_the_load_and_scale_is_near_one() {
         let mut s = FastsimSolver::new();
         s.solve(&contact(), &creep(1e-3, 0.0, 0.0), &opts(100, 100))

@@ -15,11 +15,12 @@
 //! assert!((saturation(2.0 / std::f64::consts::PI) - 0.5).abs() < 1e-15);
 //! ```
 
+use crate::fmath::Libm;
 use std::f64::consts::FRAC_PI_2;
 
 /// `g(u) = (2/pi) arctan(pi u / 2)` for the reduced creepage `u >= 0`.
 pub fn saturation(u: f64) -> f64 {
-    (FRAC_PI_2 * u).atan() / FRAC_PI_2
+    (FRAC_PI_2 * u).atan_libm() / FRAC_PI_2
 }
 
 #[cfg(test)]

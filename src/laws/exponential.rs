@@ -16,10 +16,12 @@
 //! assert!((saturation(1.0) - (1.0 - (-1.0f64).exp())).abs() < 1e-15);
 //! ```
 
+use crate::fmath::Libm;
+
 /// `g(u) = 1 - exp(-u)` for the reduced creepage `u >= 0` (computed as
 /// `-expm1(-u)`, accurate at small u).
 pub fn saturation(u: f64) -> f64 {
-    -(-u).exp_m1()
+    -(-u).exp_m1_libm()
 }
 
 #[cfg(test)]

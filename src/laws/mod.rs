@@ -64,6 +64,7 @@ pub use polach::Polach2005Params;
 use crate::contact::Contact;
 use crate::creepage::Creepage;
 use crate::error::InputError;
+use crate::fmath::Libm;
 use crate::model::law_model;
 use serde::{Deserialize, Serialize};
 
@@ -168,7 +169,7 @@ pub struct LawForces {
 impl LawForces {
     /// The resultant |(Fx, Fy)| \[N\].
     pub fn magnitude(&self) -> f64 {
-        self.fx.hypot(self.fy)
+        self.fx.hypot_libm(self.fy)
     }
 }
 
@@ -244,7 +245,7 @@ pub fn creep_force_law(
 /// Stays finite for every finite input: a zero vector gives zero forces
 /// and an overflowing reduced creepage gives `g(inf) = 1`.
 pub(crate) fn saturate_along(lx: f64, ly: f64, mu_n: f64, g: fn(f64) -> f64) -> LawForces {
-    let l = lx.hypot(ly);
+    let l = lx.hypot_libm(ly);
     if l == 0.0 || mu_n == 0.0 {
         return LawForces::default();
     }
@@ -301,7 +302,7 @@ mod tests {
 
     #[test]
     fn saturate_along_zero_vector_and_overflow_stay_finite() {
-        let g = |u: f64| u.tanh();
+        let g = |u: f64| u.tanh_libm();
         assert_eq!(saturate_along(0.0, 0.0, 1.0, g), LawForces::default());
         let f = saturate_along(1e300, 1e300, 1e-300, g);
         assert!(f.fx.is_finite() && f.fy.is_finite());

@@ -77,6 +77,7 @@ use super::LawForces;
 use crate::contact::Contact;
 use crate::creepage::Creepage;
 use crate::error::InputError;
+use crate::fmath::Libm;
 use crate::limits;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
@@ -157,7 +158,7 @@ impl Polach2005Params {
     /// Friction at slip velocity `w` \[m/s\]: mu0 [(1 - A) exp(-B w) + A]
     /// (Polach 2005). Equals mu0 at w = 0 and tends to A mu0.
     pub fn friction(&self, mu0: f64, w: f64) -> f64 {
-        mu0 * ((1.0 - self.a_ratio) * (-self.b * w).exp() + self.a_ratio)
+        mu0 * ((1.0 - self.a_ratio) * (-self.b * w).exp_libm() + self.a_ratio)
     }
 }
 
@@ -181,14 +182,14 @@ fn x_over_one_plus_x2(x: f64) -> f64 {
 /// arctan eps) for the stress gradient `eps >= 0`. Rises monotonically from
 /// 0 (slope 4/pi) to 1.
 pub fn polach_saturation(eps: f64) -> f64 {
-    FRAC_2_PI * (x_over_one_plus_x2(eps) + eps.atan())
+    FRAC_2_PI * (x_over_one_plus_x2(eps) + eps.atan_libm())
 }
 
 /// Polach 2005's saturation
 /// `F / (mu Q) = (2/pi) (kA eps / (1 + (kA eps)^2) + arctan(kS eps))` for
 /// `eps >= 0` and `0 < kS <= kA <= 1`; at most 1, tends to 1.
 pub fn polach2005_saturation(eps: f64, k_a: f64, k_s: f64) -> f64 {
-    FRAC_2_PI * (x_over_one_plus_x2(k_a * eps) + (k_s * eps).atan())
+    FRAC_2_PI * (x_over_one_plus_x2(k_a * eps) + (k_s * eps).atan_libm())
 }
 
 /// Polach's spin coefficient K_M(eps_M) in its published form (Polach 1999):
@@ -199,7 +200,7 @@ pub fn polach2005_saturation(eps: f64, k_a: f64, k_s: f64) -> f64 {
 pub fn spin_factor_km(eps_m: f64) -> f64 {
     let e = eps_m.abs();
     let d = (e * e - 1.0) / (e * e + 1.0);
-    e * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - (1.0 - d * d).max(0.0).powf(1.5) / 3.0
+    e * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - (1.0 - d * d).max(0.0).powf_libm(1.5) / 3.0
 }
 
 /// Polach 2000 creep forces \[N\] with spin, Kalker's signs.
@@ -217,7 +218,7 @@ pub fn creep_force_polach2005(
     speed: f64,
     params: &Polach2005Params,
 ) -> LawForces {
-    let s = creepage.longitudinal.hypot(creepage.lateral);
+    let s = creepage.longitudinal.hypot_libm(creepage.lateral);
     let w = speed * s; // slip velocity [m/s], Polach 2005
     polach_core(
         contact,
@@ -246,9 +247,9 @@ fn polach_core(contact: &Contact, creepage: &Creepage, mu: f64, k_a: f64, k_s: f
     // Creep part: eps = (1/4) G pi a b c_jj s / (Q mu), c_jj s = |(c11 xi, c22 eta)|.
     let mut fx = 0.0;
     let mut fy = 0.0;
-    let s = xi.hypot(eta);
+    let s = xi.hypot_libm(eta);
     if s > 0.0 {
-        let eps = FRAC_PI_4 * (g * a * b) * (k.c11 * xi).hypot(k.c22 * eta) / mu_q;
+        let eps = FRAC_PI_4 * (g * a * b) * (k.c11 * xi).hypot_libm(k.c22 * eta) / mu_q;
         let f = mu_q * polach2005_saturation(eps, k_a, k_s);
         fx = -f * (xi / s);
         fy = -f * (eta / s);
@@ -262,15 +263,15 @@ fn polach_core(contact: &Contact, creepage: &Creepage, mu: f64, k_a: f64, k_s: f
         } else {
             eta
         };
-        let s_c = xi.hypot(s_yc);
-        let shape = 1.0 + 6.3 * (1.0 - (-a / b).exp());
+        let s_c = xi.hypot_libm(s_yc);
+        let shape = 1.0 + 6.3 * (1.0 - (-a / b).exp_libm());
         let eps_m = (8.0 / 3.0) * (g * b * c * k.c23) * s_c / (mu_q * shape);
         let t = 1.0 / (1.0 + eps_m * eps_m);
         fy -= contact.stiffness().k23 * phi * t * t;
     }
 
     // Guard (not in Polach's papers): keep the resultant within mu Q.
-    let m = fx.hypot(fy);
+    let m = fx.hypot_libm(fy);
     if m > mu_q {
         fx = mu_q * (fx / m);
         fy = mu_q * (fy / m);
@@ -285,7 +286,7 @@ mod tests {
     #[test]
     fn km_closed_form_matches_published_form() {
         for i in 0..2000 {
-            let e = 10f64.powf(-4.0 + 8.0 * i as f64 / 2000.0);
+            let e = 10f64.powf_libm(-4.0 + 8.0 * i as f64 / 2000.0);
             let closed = -(2.0 / 3.0) * e / (1.0 + e * e).powi(2);
             assert!(
                 (spin_factor_km(e) - closed).abs() <= 1e-12 * (1.0 + closed.abs()),

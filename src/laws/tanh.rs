@@ -14,9 +14,11 @@
 //! assert!((saturation(0.5) - 0.5f64.tanh()).abs() < 1e-16);
 //! ```
 
+use crate::fmath::Libm;
+
 /// `g(u) = tanh(u)` for the reduced creepage `u >= 0`.
 pub fn saturation(u: f64) -> f64 {
-    u.tanh()
+    u.tanh_libm()
 }
 
 #[cfg(test)]

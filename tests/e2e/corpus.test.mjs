@@ -92,7 +92,8 @@ async function importCase(page, name, text) {
   await page.setInputFiles("#import-json", { name, mimeType: "application/json", buffer: Buffer.from(text) });
   await page.waitForFunction(() => window.railcontactState !== undefined, null, { timeout: 15000 });
   await frames(page);
-  return page.evaluate(() => JSON.parse(JSON.stringify(window.railcontactState)));
+  // (Playwright's transfer keeps -0, which a JSON round trip would not.)
+  return page.evaluate(() => window.railcontactState);
 }
 
 async function exportCase(page) {
@@ -156,8 +157,17 @@ test("every corpus case: the page shows the CLI's report, and its export evaluat
     const text = await readFile(path.join(CASES, file), "utf8");
     const report = cliReport(text);
     const state = await importCase(page, file, text);
-    const d = describe(state.report, report);
+    // The page's update leaves the exact theory to its worker (its report
+    // has no `exact` and no `power.exact`); the worker's numbers join the
+    // forces table when it is done, checked below.
+    const expected = structuredClone(report);
+    if (!("exact" in state.report)) { delete expected.exact; delete expected.power.exact; }
+    const d = describe(state.report, expected);
     if (d) disagreements.push(`${file}: page vs CLI: ${d}`);
+    if (report.exact) {
+      await page.waitForFunction((label) => [...document.querySelectorAll("#forces-table tbody tr th")].some((th) => th.textContent.trim() === label), labels.exact, { timeout: 30000 })
+        .catch(() => disagreements.push(`${file}: the exact theory's row never appeared`));
+    }
     // The forces table shows the report's numbers.
     const table = await forcesTable(page);
     for (const [key, cells] of Object.entries(expectedForces(report))) {
@@ -218,6 +228,8 @@ const BAD = {
 const KNOWN = {
   "grid=2.5": "the CLI's serde rejects 2.5 for a usize (\"invalid type: floating point `2.5`, expected usize\") before the range check; the page says the range",
   "exactn=2.5": "as grid=2.5, for exact.n",
+  // Also reported there: BAD keys missing from calc.inputs() (ca, cb: the
+  // page's contract names curvature inputs; the core gives them no display).
 };
 
 function setPath(obj, dotted, value) {
@@ -238,7 +250,8 @@ function parseRange(message) {
 function si(text, unit) {
   const f = FACTOR[unit];
   assert.ok(f !== undefined, `a factor for the unit "${unit}"`);
-  return Number(`${text}e${Math.round(Math.log10(f))}`);
+  const [mantissa, exponent = "0"] = text.toLowerCase().split("e");
+  return Number(`${mantissa}e${Number(exponent) + Math.round(Math.log10(f))}`);
 }
 
 async function pageMessage(page, key, text) {
@@ -247,6 +260,10 @@ async function pageMessage(page, key, text) {
   await frames(page);
   return (await page.locator(`#msg-${key}`).textContent()).trim();
 }
+
+// What became of the KNOWN pairs (and of BAD keys the page has no input
+// for), reported by the todo test below.
+const knownOutcome = [];
 
 const errorCases = Object.entries(BAD).flatMap(([key, texts]) => texts.map((text) => ({ key, text })));
 
@@ -283,8 +300,7 @@ test("an out-of-range value: the page's message and the CLI's error name the sam
     setPath(c, input.field, value);
     if (input.field === "fastsim.nx") setPath(c, "fastsim.ny", value);
     const r = cli(["eval", "-"], JSON.stringify(c));
-    assert.equal(r.status, 2, `${key}=${text}: the CLI rejects ${JSON.stringify(c)}`);
-    const said = parseRange(r.stderr.replace(/^error: /, ""));
+    const said = r.status === 2 ? parseRange(r.stderr.replace(/^error: /, "")) : { accepted: JSON.stringify(c) };
     results.push({ id: `${key}=${text}`, shown, said });
     assert.equal(await pageMessage(page, key, good), "", `${key}: the good value ${good} clears the message`);
   }
@@ -302,7 +318,6 @@ test("an out-of-range value: the page's message and the CLI's error name the sam
 });
 
 // Known disagreements, reported as todo (they run, and say when fixed).
-const knownOutcome = [];
 test("known disagreements between the faces (todo until the core fixes them)", { todo: "see KNOWN in corpus.test.mjs" }, () => {
   const open = knownOutcome.filter((k) => !k.agree);
   for (const k of open) console.log(`# disagreement ${k.id}: page ${JSON.stringify(k.shown)} vs CLI ${JSON.stringify(k.said)}`);

@@ -230,6 +230,51 @@ test("the URL holds the whole state and round-trips; rejected URL values are sho
   await context.close();
 });
 
+test("presets, reset, the contact modes and the exact toggle go through the core", async () => {
+  const { page, context, problems } = await openPage(browser, srv.url);
+  await page.selectOption("#preset", "2");
+  await frames(page);
+  assert.match(await text(page, "#preset-note"), /^Flange root on the gauge corner/);
+  assert.equal(await page.inputValue("#contact-mode"), "radii");
+  assert.equal(await page.inputValue("#sweep-direction"), "spin");
+  assert.equal(await page.inputValue("#sweep-max"), "5");
+  assert.equal(await text(page, "#sweep-unit"), "rad/m");
+  assert.equal(await page.inputValue("#in-rwt"), "15");
+  assert.equal(await page.inputValue("#in-rrl"), "", "a flat surface is an empty box");
+  assert.equal((await state(page)).case.contact.radii.rail_longitudinal, null);
+  // An empty box is null where the field allows it.
+  await setInput(page, "rrt", "");
+  assert.equal((await state(page)).case.contact.radii.rail_transverse, null);
+  assert.equal(await page.getAttribute("#in-rrt", "aria-invalid"), null);
+  // Gap curvatures keep the ellipse.
+  const a = await text(page, "#out-a");
+  await page.selectOption("#contact-mode", "curvatures");
+  await frames(page);
+  assert.deepEqual(Object.keys((await state(page)).case.contact), ["curvatures"]);
+  assert.equal(await text(page, "#out-a"), a);
+  await page.click("#reset");
+  await frames(page);
+  assert.equal(await page.inputValue("#preset"), "0");
+  assert.equal(await page.inputValue("#contact-mode"), "shape");
+  assert.equal(await page.inputValue("#in-xi"), "1");
+  // The exact theory: its input, discretisation and toggle only while on.
+  assert.equal(await page.isVisible("#in-exactn"), false);
+  await page.check("#exact-on");
+  await frames(page);
+  assert.equal(await page.isVisible("#in-exactn"), true);
+  assert.equal(await page.inputValue("#in-exactn"), String((await state(page)).case.exact.n));
+  assert.equal(await page.isVisible("#exact-scheme"), true);
+  assert.equal(await page.locator("#show-exact").count(), 1);
+  assert.equal(await page.isVisible("#panel-exact"), true);
+  await page.uncheck("#exact-on");
+  await frames(page);
+  assert.equal((await state(page)).case.exact, undefined);
+  assert.equal(await page.locator("#show-exact").count(), 0);
+  assert.equal(await page.isVisible("#panel-exact"), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test("hovering the charts reads out the curves and the element under the pointer", async () => {
   const { page, context } = await openPage(browser, srv.url);
   await page.locator("#curves-canvas").scrollIntoViewIfNeeded();
