@@ -1,18 +1,20 @@
 //! One implementation of the elementary functions on every target.
 //!
 //! Rust's `f64::exp`, `ln`, `powf`, `hypot`, `sin`, ... call the platform's
-//! C library natively (glibc here) and a Rust port of musl's libm in
-//! WebAssembly. The two round differently in the last bit for a few per
-//! cent of arguments, so the page (wasm) and the CLI (native) would print
-//! reports that differ in the last digits. Every transcendental function
-//! of the core goes through this trait instead, which calls the `libm`
-//! crate on both targets: the same case gives the same report, bit for
-//! bit, through every face. (`sqrt` and arithmetic are IEEE-exact
-//! everywhere and need no such care.)
+//! C library natively (glibc here) and the Rust port of musl's libm that
+//! the standard library carries in WebAssembly. The two round differently
+//! in the last bit for a few per cent of arguments, so the page (wasm) and
+//! the CLI (native) would print reports that differ in the last digits.
+//! Every transcendental function of the core goes through this trait
+//! instead: natively it calls the `libm` crate, the same Rust port, and in
+//! WebAssembly the standard library's copy of it (so that the module does
+//! not carry it twice). The same case gives the same report, bit for bit,
+//! through every face (checked by the end-to-end corpus test). `sqrt` and
+//! arithmetic are IEEE-exact everywhere and need no such care.
 //!
 //! ```
 //! use railcontact::fmath::Libm;
-//! assert_eq!(1f64.exp_libm(), libm::exp(1.0));
+//! assert_eq!(0.5f64.exp_libm(), libm::exp(0.5));
 //! assert_eq!(3f64.hypot_libm(4.0), 5.0);
 //! ```
 
@@ -58,63 +60,73 @@ pub trait Libm {
     fn asinh_libm(self) -> Self;
 }
 
+/// Each method calls `libm::$libm` natively and `f64::$std` (the standard
+/// library's copy of the same code) in WebAssembly.
+macro_rules! one_argument {
+    ($($name:ident => $libm:ident, $std:ident;)*) => {
+        $(
+            #[cfg(not(target_arch = "wasm32"))]
+            fn $name(self) -> f64 {
+                libm::$libm(self)
+            }
+            #[cfg(target_arch = "wasm32")]
+            fn $name(self) -> f64 {
+                self.$std()
+            }
+        )*
+    };
+}
+
+/// As `one_argument`, for the functions of two arguments.
+macro_rules! two_arguments {
+    ($($name:ident => $libm:ident, $std:ident;)*) => {
+        $(
+            #[cfg(not(target_arch = "wasm32"))]
+            fn $name(self, y: f64) -> f64 {
+                libm::$libm(self, y)
+            }
+            #[cfg(target_arch = "wasm32")]
+            fn $name(self, y: f64) -> f64 {
+                self.$std(y)
+            }
+        )*
+    };
+}
+
 impl Libm for f64 {
-    fn exp_libm(self) -> f64 {
-        libm::exp(self)
-    }
-    fn exp_m1_libm(self) -> f64 {
-        libm::expm1(self)
-    }
-    fn ln_libm(self) -> f64 {
-        libm::log(self)
-    }
-    fn ln_1p_libm(self) -> f64 {
-        libm::log1p(self)
-    }
-    fn log10_libm(self) -> f64 {
-        libm::log10(self)
-    }
-    fn powf_libm(self, y: f64) -> f64 {
-        libm::pow(self, y)
-    }
-    fn hypot_libm(self, y: f64) -> f64 {
-        libm::hypot(self, y)
-    }
-    fn cbrt_libm(self) -> f64 {
-        libm::cbrt(self)
-    }
-    fn sin_libm(self) -> f64 {
-        libm::sin(self)
-    }
-    fn cos_libm(self) -> f64 {
-        libm::cos(self)
-    }
-    fn tan_libm(self) -> f64 {
-        libm::tan(self)
-    }
-    fn asin_libm(self) -> f64 {
-        libm::asin(self)
-    }
-    fn acos_libm(self) -> f64 {
-        libm::acos(self)
-    }
-    fn atan_libm(self) -> f64 {
-        libm::atan(self)
-    }
-    fn atan2_libm(self, x: f64) -> f64 {
-        libm::atan2(self, x)
-    }
-    fn tanh_libm(self) -> f64 {
-        libm::tanh(self)
-    }
-    fn sinh_libm(self) -> f64 {
-        libm::sinh(self)
-    }
-    fn cosh_libm(self) -> f64 {
-        libm::cosh(self)
-    }
+    /// asinh x = sign(x) ln(1 + |x| + |x| / (hypot(1, 1/|x|) + 1/|x|)): the
+    /// standard library's formula, from the functions above, so that it
+    /// is the same on every target (the standard library computes asinh
+    /// itself rather than calling the C library).
     fn asinh_libm(self) -> f64 {
-        libm::asinh(self)
+        let ax = self.abs();
+        let ix = 1.0 / ax;
+        (ax + (ax / (1f64.hypot_libm(ix) + ix)))
+            .ln_1p_libm()
+            .copysign(self)
+    }
+
+    one_argument! {
+    exp_libm => exp, exp;
+    exp_m1_libm => expm1, exp_m1;
+    ln_libm => log, ln;
+    ln_1p_libm => log1p, ln_1p;
+    log10_libm => log10, log10;
+    cbrt_libm => cbrt, cbrt;
+    sin_libm => sin, sin;
+    cos_libm => cos, cos;
+    tan_libm => tan, tan;
+    asin_libm => asin, asin;
+    acos_libm => acos, acos;
+    atan_libm => atan, atan;
+    tanh_libm => tanh, tanh;
+    sinh_libm => sinh, sinh;
+    cosh_libm => cosh, cosh;
+    }
+    two_arguments! {
+        powf_libm => pow, powf;
+        hypot_libm => hypot, hypot;
+        atan2_libm => atan2, atan2;
     }
 }
 

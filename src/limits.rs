@@ -237,7 +237,7 @@ const fn radius(field: &'static str, label: &'static str, d: Display) -> Limit {
 // ---- material ----
 
 /// Shear modulus G \[Pa\] (both bodies).
-pub const SHEAR_MODULUS: Limit = shown(
+pub static SHEAR_MODULUS: Limit = shown(
     range(
         Limit::base("material.shear_modulus", "Shear modulus G", "G"),
         "Pa",
@@ -248,7 +248,7 @@ pub const SHEAR_MODULUS: Limit = shown(
 );
 /// Young's modulus E \[Pa\] (both bodies), instead of G. The range keeps
 /// G = E / (2 (1 + nu)) within [`SHEAR_MODULUS`] for every nu.
-pub const YOUNGS_MODULUS: Limit = shown(
+pub static YOUNGS_MODULUS: Limit = shown(
     with_default(
         range(
             Limit::base("material.youngs_modulus", "Young's modulus E", "E"),
@@ -261,7 +261,7 @@ pub const YOUNGS_MODULUS: Limit = shown(
     display("GPa", 1e9, 50.0, 300.0, 1.0),
 );
 /// Poisson's ratio nu [-].
-pub const POISSON_RATIO: Limit = shown(
+pub static POISSON_RATIO: Limit = shown(
     with_default(
         range(
             Limit::base("material.poisson_ratio", "Poisson's ratio ν", "nu"),
@@ -277,7 +277,7 @@ pub const POISSON_RATIO: Limit = shown(
 // ---- load, friction, speed ----
 
 /// Normal load N \[N\] (required). Below 1e-3 N, mu N underflows.
-pub const NORMAL_LOAD: Limit = shown(
+pub static NORMAL_LOAD: Limit = shown(
     range(
         Limit::base("normal_load", "Normal load N", "N"),
         "N",
@@ -287,7 +287,7 @@ pub const NORMAL_LOAD: Limit = shown(
     display("kN", 1e3, 1.0, 300.0, 1.0),
 );
 /// Friction coefficient mu [-]: one range for every model.
-pub const FRICTION: Limit = shown(
+pub static FRICTION: Limit = shown(
     with_default(
         range(
             Limit::base("friction", "Friction coefficient μ", "mu"),
@@ -300,7 +300,7 @@ pub const FRICTION: Limit = shown(
     display("", 1.0, 0.01, 1.0, 0.01),
 );
 /// Rolling speed V [m/s] (the rail speed record is about 160 m/s).
-pub const SPEED: Limit = shown(
+pub static SPEED: Limit = shown(
     with_default(
         range(
             Limit::base("speed", "Rolling speed V", "V"),
@@ -316,7 +316,7 @@ pub const SPEED: Limit = shown(
 // ---- creepages ----
 
 /// Longitudinal creepage xi [-].
-pub const LONGITUDINAL_CREEPAGE: Limit = shown(
+pub static LONGITUDINAL_CREEPAGE: Limit = shown(
     with_default(
         range(
             Limit::base("creepage.longitudinal", "Longitudinal creepage ξ", "xi"),
@@ -329,7 +329,7 @@ pub const LONGITUDINAL_CREEPAGE: Limit = shown(
     display("‰", 1e-3, -20.0, 20.0, 0.05),
 );
 /// Lateral creepage eta [-].
-pub const LATERAL_CREEPAGE: Limit = shown(
+pub static LATERAL_CREEPAGE: Limit = shown(
     with_default(
         range(
             Limit::base("creepage.lateral", "Lateral creepage η", "eta"),
@@ -342,7 +342,7 @@ pub const LATERAL_CREEPAGE: Limit = shown(
     display("‰", 1e-3, -20.0, 20.0, 0.05),
 );
 /// Spin creepage phi [rad/m].
-pub const SPIN_CREEPAGE: Limit = shown(
+pub static SPIN_CREEPAGE: Limit = shown(
     with_default(
         range(
             Limit::base("creepage.spin", "Spin creepage φ", "phi"),
@@ -358,7 +358,7 @@ pub const SPIN_CREEPAGE: Limit = shown(
 // ---- the contact ----
 
 /// Semi-axis a along the rolling direction \[m\].
-pub const SEMI_AXIS_A: Limit = shown(
+pub static SEMI_AXIS_A: Limit = shown(
     range(
         Limit::base(
             "contact.semi_axes.a",
@@ -372,7 +372,7 @@ pub const SEMI_AXIS_A: Limit = shown(
     display("mm", 1e-3, 0.5, 30.0, 0.1),
 );
 /// Lateral semi-axis b \[m\].
-pub const SEMI_AXIS_B: Limit = shown(
+pub static SEMI_AXIS_B: Limit = shown(
     range(
         Limit::base("contact.semi_axes.b", "Semi-axis b (lateral)", "b"),
         "m",
@@ -382,49 +382,55 @@ pub const SEMI_AXIS_B: Limit = shown(
     display("mm", 1e-3, 0.5, 30.0, 0.1),
 );
 /// Gap curvature A along x [1/m].
-pub const CURVATURE_A: Limit = range(
-    Limit::base(
-        "contact.curvatures.a",
-        "Gap curvature A (rolling direction)",
-        "A",
+pub static CURVATURE_A: Limit = shown(
+    range(
+        Limit::base(
+            "contact.curvatures.a",
+            "Gap curvature A (rolling direction)",
+            "A",
+        ),
+        "1/m",
+        1e-3,
+        1e4,
     ),
-    "1/m",
-    1e-3,
-    1e4,
+    display("1/m", 1.0, 0.1, 50.0, 0.01),
 );
 /// Gap curvature B along y [1/m].
-pub const CURVATURE_B: Limit = range(
-    Limit::base("contact.curvatures.b", "Gap curvature B (lateral)", "B"),
-    "1/m",
-    1e-3,
-    1e4,
+pub static CURVATURE_B: Limit = shown(
+    range(
+        Limit::base("contact.curvatures.b", "Gap curvature B (lateral)", "B"),
+        "1/m",
+        1e-3,
+        1e4,
+    ),
+    display("1/m", 1.0, 0.1, 50.0, 0.01),
 );
 /// Wheel rolling radius \[m\].
-pub const WHEEL_ROLLING_RADIUS: Limit = radius(
+pub static WHEEL_ROLLING_RADIUS: Limit = radius(
     "contact.radii.wheel_rolling",
     "Wheel rolling radius",
     display("mm", 1e-3, 200.0, 700.0, 1.0),
 );
 /// Wheel profile radius in the lateral plane \[m\].
-pub const WHEEL_TRANSVERSE_RADIUS: Limit = radius(
+pub static WHEEL_TRANSVERSE_RADIUS: Limit = radius(
     "contact.radii.wheel_transverse",
     "Wheel profile radius (empty: flat; concave < 0)",
     display("mm", 1e-3, -1000.0, 1000.0, 1.0),
 );
 /// Rail head profile radius \[m\].
-pub const RAIL_TRANSVERSE_RADIUS: Limit = radius(
+pub static RAIL_TRANSVERSE_RADIUS: Limit = radius(
     "contact.radii.rail_transverse",
     "Rail head radius (empty: flat)",
     display("mm", 1e-3, 10.0, 1000.0, 1.0),
 );
 /// Rail radius along the track \[m\].
-pub const RAIL_LONGITUDINAL_RADIUS: Limit = radius(
+pub static RAIL_LONGITUDINAL_RADIUS: Limit = radius(
     "contact.radii.rail_longitudinal",
     "Rail radius along the track (empty: straight)",
     display("mm", 1e-3, 1e4, 1e7, 1000.0),
 );
 /// The ratio b/a [-] of the shape description.
-pub const B_OVER_A: Limit = shown(
+pub static B_OVER_A: Limit = shown(
     range(
         Limit::base(
             "contact.shape.b_over_a",
@@ -445,7 +451,7 @@ pub const B_OVER_A: Limit = shown(
     },
 );
 /// The curvature sum A + B [1/m] of the shape description.
-pub const CURVATURE_SUM: Limit = shown(
+pub static CURVATURE_SUM: Limit = shown(
     range(
         Limit::base(
             "contact.shape.curvature_sum",
@@ -462,7 +468,7 @@ pub const CURVATURE_SUM: Limit = shown(
 // ---- grids and solver options ----
 
 /// FASTSIM elements per strip along x.
-pub const FASTSIM_NX: Limit = shown(
+pub static FASTSIM_NX: Limit = shown(
     integer(with_default(
         range(
             Limit::base("fastsim.nx", "FASTSIM elements per strip", "nx"),
@@ -475,7 +481,7 @@ pub const FASTSIM_NX: Limit = shown(
     display("", 1.0, 10.0, 200.0, 1.0),
 );
 /// FASTSIM strips across y.
-pub const FASTSIM_NY: Limit = integer(with_default(
+pub static FASTSIM_NY: Limit = integer(with_default(
     range(
         Limit::base("fastsim.ny", "FASTSIM strips", "ny"),
         "",
@@ -485,7 +491,7 @@ pub const FASTSIM_NY: Limit = integer(with_default(
     50.0,
 ));
 /// Exact theory: elements per side.
-pub const EXACT_N: Limit = shown(
+pub static EXACT_N: Limit = shown(
     integer(with_default(
         range(
             Limit::base("exact.n", "Exact theory elements per side", "n"),
@@ -498,7 +504,7 @@ pub const EXACT_N: Limit = shown(
     display("", 1.0, 10.0, 80.0, 1.0),
 );
 /// Exact theory: largest number of Gauss-Seidel sweeps.
-pub const EXACT_MAX_ITERATIONS: Limit = integer(with_default(
+pub static EXACT_MAX_ITERATIONS: Limit = integer(with_default(
     range(
         Limit::base(
             "exact.max_iterations",
@@ -512,7 +518,7 @@ pub const EXACT_MAX_ITERATIONS: Limit = integer(with_default(
     500.0,
 ));
 /// Exact theory: stopping tolerance (largest traction change over mu p0).
-pub const EXACT_TOLERANCE: Limit = with_default(
+pub static EXACT_TOLERANCE: Limit = with_default(
     range(
         Limit::base("exact.tolerance", "Stopping tolerance", "tolerance"),
         "",
@@ -522,7 +528,7 @@ pub const EXACT_TOLERANCE: Limit = with_default(
     1e-5,
 );
 /// Points of the surface-stress profile.
-pub const STRESS_POINTS: Limit = integer(with_default(
+pub static STRESS_POINTS: Limit = integer(with_default(
     range(
         Limit::base("stress.points", "Points of the stress profile", "points"),
         "",
@@ -535,7 +541,7 @@ pub const STRESS_POINTS: Limit = integer(with_default(
 // ---- saturation-law constants ----
 
 /// Polach 2005: reduction kA of the initial slope [-].
-pub const POLACH_K_A: Limit = open_below(with_default(
+pub static POLACH_K_A: Limit = open_below(with_default(
     range(
         Limit::base("laws.polach2005.k_a", "Polach kA", "kA"),
         "",
@@ -545,7 +551,7 @@ pub const POLACH_K_A: Limit = open_below(with_default(
     1.0,
 ));
 /// Polach 2005: reduction kS in the slip area [-] (also kS <= kA).
-pub const POLACH_K_S: Limit = open_below(with_default(
+pub static POLACH_K_S: Limit = open_below(with_default(
     range(
         Limit::base("laws.polach2005.k_s", "Polach kS", "kS"),
         "",
@@ -555,7 +561,7 @@ pub const POLACH_K_S: Limit = open_below(with_default(
     0.4,
 ));
 /// Polach 2005: the ratio A = mu_inf / mu0 [-].
-pub const POLACH_A_RATIO: Limit = open_below(with_default(
+pub static POLACH_A_RATIO: Limit = open_below(with_default(
     range(
         Limit::base("laws.polach2005.a_ratio", "Polach A = μ∞/μ0", "A"),
         "",
@@ -565,7 +571,7 @@ pub const POLACH_A_RATIO: Limit = open_below(with_default(
     0.4,
 ));
 /// Polach 2005: the decay B of the friction with slip velocity [s/m].
-pub const POLACH_B: Limit = with_default(
+pub static POLACH_B: Limit = with_default(
     range(
         Limit::base("laws.polach2005.b", "Polach B", "B"),
         "s/m",
@@ -578,7 +584,7 @@ pub const POLACH_B: Limit = with_default(
 // ---- sweeps ----
 
 /// Points of a saturation curve.
-pub const SWEEP_POINTS: Limit = integer(with_default(
+pub static SWEEP_POINTS: Limit = integer(with_default(
     range(
         Limit::base("sweep.points", "Points per curve", "points"),
         "",
@@ -589,95 +595,95 @@ pub const SWEEP_POINTS: Limit = integer(with_default(
 ));
 
 /// Every quantity of this table, for the page and for tests.
-pub const ALL: &[Limit] = &[
-    SHEAR_MODULUS,
-    YOUNGS_MODULUS,
-    POISSON_RATIO,
-    NORMAL_LOAD,
-    FRICTION,
-    SPEED,
-    LONGITUDINAL_CREEPAGE,
-    LATERAL_CREEPAGE,
-    SPIN_CREEPAGE,
-    SEMI_AXIS_A,
-    SEMI_AXIS_B,
-    CURVATURE_A,
-    CURVATURE_B,
-    WHEEL_ROLLING_RADIUS,
-    WHEEL_TRANSVERSE_RADIUS,
-    RAIL_TRANSVERSE_RADIUS,
-    RAIL_LONGITUDINAL_RADIUS,
-    B_OVER_A,
-    CURVATURE_SUM,
-    FASTSIM_NX,
-    FASTSIM_NY,
-    EXACT_N,
-    EXACT_MAX_ITERATIONS,
-    EXACT_TOLERANCE,
-    STRESS_POINTS,
-    POLACH_K_A,
-    POLACH_K_S,
-    POLACH_A_RATIO,
-    POLACH_B,
-    SWEEP_POINTS,
-    WHEELSET_SPEED,
-    WHEELSET_NOMINAL_ROLLING_RADIUS,
-    WHEELSET_HALF_CONTACT_DISTANCE,
-    WHEELSET_LATERAL_DISPLACEMENT,
-    WHEELSET_YAW_ANGLE,
-    WHEELSET_LATERAL_VELOCITY,
-    WHEELSET_YAW_RATE,
-    WHEELSET_ROLL_RATE,
-    WHEELSET_CONICITY,
-    WHEELSET_RADIUS_DEVIATION_LEFT,
-    WHEELSET_RADIUS_DEVIATION_RIGHT,
-    WHEELSET_CONTACT_ANGLE_LEFT,
-    WHEELSET_CONTACT_ANGLE_RIGHT,
-    WHEELSET_CONTACT_C_LEFT,
-    WHEELSET_CONTACT_C_RIGHT,
-    CURVE_RADIUS,
-    WHEEL_SPEEDS_SPEED,
-    WHEEL_SPEEDS_ANGULAR_SPEED_LEFT,
-    WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT,
-    WHEEL_SPEEDS_ROLLING_RADIUS_LEFT,
-    WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT,
-    WHEEL_SPEEDS_HALF_CONTACT_DISTANCE,
-    WHEEL_SPEEDS_LATERAL_VELOCITY,
-    WHEEL_SPEEDS_YAW_ANGLE,
-    WHEEL_SPEEDS_YAW_RATE,
-    WHEEL_SPEEDS_CONTACT_ANGLE_LEFT,
-    WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT,
-    SEED003_NOMINAL_ROLLING_RADIUS,
-    SEED003_GAMMA,
-    SEED003_ROLLING_CIRCLE_SHIFT,
-    SEED003_HALF_CONTACT_DISTANCE,
-    SEED003_SPEED,
-    SEED003_TIME,
-    SEED003_YAW_ANGLE,
-    SEED003_YAW_RATE,
-    SEED003_LATERAL_VELOCITY,
-    AXLE_SPACING,
-    YAW_RANGE_CURVE_RADIUS,
-    YAW_RANGE_LATERAL_DISPLACEMENT,
-    YAW_RANGE_SINE,
-    PLANAR_LATERAL_CREEPAGE,
-    CONTACT_ANGLE,
-    SPIN_LENGTH,
-    CONSTANT_F11,
-    CONSTANT_F22,
-    CONSTANT_F23,
-    CONSTANT_F33,
-    TANGENTIAL_FORCE,
+pub static ALL: &[&Limit] = &[
+    &SHEAR_MODULUS,
+    &YOUNGS_MODULUS,
+    &POISSON_RATIO,
+    &NORMAL_LOAD,
+    &FRICTION,
+    &SPEED,
+    &LONGITUDINAL_CREEPAGE,
+    &LATERAL_CREEPAGE,
+    &SPIN_CREEPAGE,
+    &SEMI_AXIS_A,
+    &SEMI_AXIS_B,
+    &CURVATURE_A,
+    &CURVATURE_B,
+    &WHEEL_ROLLING_RADIUS,
+    &WHEEL_TRANSVERSE_RADIUS,
+    &RAIL_TRANSVERSE_RADIUS,
+    &RAIL_LONGITUDINAL_RADIUS,
+    &B_OVER_A,
+    &CURVATURE_SUM,
+    &FASTSIM_NX,
+    &FASTSIM_NY,
+    &EXACT_N,
+    &EXACT_MAX_ITERATIONS,
+    &EXACT_TOLERANCE,
+    &STRESS_POINTS,
+    &POLACH_K_A,
+    &POLACH_K_S,
+    &POLACH_A_RATIO,
+    &POLACH_B,
+    &SWEEP_POINTS,
+    &WHEELSET_SPEED,
+    &WHEELSET_NOMINAL_ROLLING_RADIUS,
+    &WHEELSET_HALF_CONTACT_DISTANCE,
+    &WHEELSET_LATERAL_DISPLACEMENT,
+    &WHEELSET_YAW_ANGLE,
+    &WHEELSET_LATERAL_VELOCITY,
+    &WHEELSET_YAW_RATE,
+    &WHEELSET_ROLL_RATE,
+    &WHEELSET_CONICITY,
+    &WHEELSET_RADIUS_DEVIATION_LEFT,
+    &WHEELSET_RADIUS_DEVIATION_RIGHT,
+    &WHEELSET_CONTACT_ANGLE_LEFT,
+    &WHEELSET_CONTACT_ANGLE_RIGHT,
+    &WHEELSET_CONTACT_C_LEFT,
+    &WHEELSET_CONTACT_C_RIGHT,
+    &CURVE_RADIUS,
+    &WHEEL_SPEEDS_SPEED,
+    &WHEEL_SPEEDS_ANGULAR_SPEED_LEFT,
+    &WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT,
+    &WHEEL_SPEEDS_ROLLING_RADIUS_LEFT,
+    &WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT,
+    &WHEEL_SPEEDS_HALF_CONTACT_DISTANCE,
+    &WHEEL_SPEEDS_LATERAL_VELOCITY,
+    &WHEEL_SPEEDS_YAW_ANGLE,
+    &WHEEL_SPEEDS_YAW_RATE,
+    &WHEEL_SPEEDS_CONTACT_ANGLE_LEFT,
+    &WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT,
+    &SEED003_NOMINAL_ROLLING_RADIUS,
+    &SEED003_GAMMA,
+    &SEED003_ROLLING_CIRCLE_SHIFT,
+    &SEED003_HALF_CONTACT_DISTANCE,
+    &SEED003_SPEED,
+    &SEED003_TIME,
+    &SEED003_YAW_ANGLE,
+    &SEED003_YAW_RATE,
+    &SEED003_LATERAL_VELOCITY,
+    &AXLE_SPACING,
+    &YAW_RANGE_CURVE_RADIUS,
+    &YAW_RANGE_LATERAL_DISPLACEMENT,
+    &YAW_RANGE_SINE,
+    &PLANAR_LATERAL_CREEPAGE,
+    &CONTACT_ANGLE,
+    &SPIN_LENGTH,
+    &CONSTANT_F11,
+    &CONSTANT_F22,
+    &CONSTANT_F23,
+    &CONSTANT_F33,
+    &TANGENTIAL_FORCE,
 ];
 
 /// The entry of a field path, if the table has one.
 pub fn limit(field: &str) -> Option<&'static Limit> {
-    ALL.iter().find(|l| l.field == field)
+    ALL.iter().copied().find(|l| l.field == field)
 }
 
 /// The quantities the page has an input for (those with a [`Display`]).
 pub fn page_fields() -> impl Iterator<Item = &'static Limit> {
-    ALL.iter().filter(|l| l.display.is_some())
+    ALL.iter().copied().filter(|l| l.display.is_some())
 }
 
 // ---- wheelset kinematics ----
@@ -700,7 +706,7 @@ const fn quantity(
 }
 
 /// Wheelset running speed V [m/s] (straight track; also the curve's wheelset).
-pub const WHEELSET_SPEED: Limit = with_default(
+pub static WHEELSET_SPEED: Limit = with_default(
     quantity(
         "kinematics.straight_track.speed",
         "Wheelset running speed V",
@@ -712,7 +718,7 @@ pub const WHEELSET_SPEED: Limit = with_default(
     20.0,
 );
 /// Nominal rolling radius r0 \[m\].
-pub const WHEELSET_NOMINAL_ROLLING_RADIUS: Limit = with_default(
+pub static WHEELSET_NOMINAL_ROLLING_RADIUS: Limit = with_default(
     quantity(
         "kinematics.straight_track.nominal_rolling_radius",
         "Nominal rolling radius r0",
@@ -724,7 +730,7 @@ pub const WHEELSET_NOMINAL_ROLLING_RADIUS: Limit = with_default(
     0.46,
 );
 /// Half the lateral distance between the contact points l0 \[m\].
-pub const WHEELSET_HALF_CONTACT_DISTANCE: Limit = with_default(
+pub static WHEELSET_HALF_CONTACT_DISTANCE: Limit = with_default(
     quantity(
         "kinematics.straight_track.half_contact_distance",
         "Half contact distance l0",
@@ -736,7 +742,7 @@ pub const WHEELSET_HALF_CONTACT_DISTANCE: Limit = with_default(
     0.75,
 );
 /// Lateral displacement y \[m\] of the wheelset, > 0 to the left.
-pub const WHEELSET_LATERAL_DISPLACEMENT: Limit = with_default(
+pub static WHEELSET_LATERAL_DISPLACEMENT: Limit = with_default(
     quantity(
         "kinematics.straight_track.lateral_displacement",
         "Lateral displacement y",
@@ -748,7 +754,7 @@ pub const WHEELSET_LATERAL_DISPLACEMENT: Limit = with_default(
     0.0,
 );
 /// Yaw angle psi \[rad\] (small angles: first order in psi).
-pub const WHEELSET_YAW_ANGLE: Limit = with_default(
+pub static WHEELSET_YAW_ANGLE: Limit = with_default(
     quantity(
         "kinematics.straight_track.yaw_angle",
         "Yaw angle ψ",
@@ -760,7 +766,7 @@ pub const WHEELSET_YAW_ANGLE: Limit = with_default(
     0.0,
 );
 /// Lateral velocity y' [m/s].
-pub const WHEELSET_LATERAL_VELOCITY: Limit = with_default(
+pub static WHEELSET_LATERAL_VELOCITY: Limit = with_default(
     quantity(
         "kinematics.straight_track.lateral_velocity",
         "Lateral velocity y'",
@@ -772,7 +778,7 @@ pub const WHEELSET_LATERAL_VELOCITY: Limit = with_default(
     0.0,
 );
 /// Yaw rate psi' [rad/s].
-pub const WHEELSET_YAW_RATE: Limit = with_default(
+pub static WHEELSET_YAW_RATE: Limit = with_default(
     quantity(
         "kinematics.straight_track.yaw_rate",
         "Yaw rate ψ'",
@@ -784,7 +790,7 @@ pub const WHEELSET_YAW_RATE: Limit = with_default(
     0.0,
 );
 /// Roll rate phi_w' [rad/s].
-pub const WHEELSET_ROLL_RATE: Limit = with_default(
+pub static WHEELSET_ROLL_RATE: Limit = with_default(
     quantity(
         "kinematics.straight_track.roll_rate",
         "Roll rate φw'",
@@ -796,7 +802,7 @@ pub const WHEELSET_ROLL_RATE: Limit = with_default(
     0.0,
 );
 /// Conicity (or equivalent conicity) lambda [-] of a conical wheelset.
-pub const WHEELSET_CONICITY: Limit = quantity(
+pub static WHEELSET_CONICITY: Limit = quantity(
     "kinematics.straight_track.radii.conical.conicity",
     "Conicity λ",
     "lambda",
@@ -805,7 +811,7 @@ pub const WHEELSET_CONICITY: Limit = quantity(
     1.0,
 );
 /// Left rolling-radius deviation dr_L \[m\] from r0.
-pub const WHEELSET_RADIUS_DEVIATION_LEFT: Limit = quantity(
+pub static WHEELSET_RADIUS_DEVIATION_LEFT: Limit = quantity(
     "kinematics.straight_track.radii.given.left",
     "Left rolling-radius deviation dr_L",
     "dr_L",
@@ -814,7 +820,7 @@ pub const WHEELSET_RADIUS_DEVIATION_LEFT: Limit = quantity(
     0.05,
 );
 /// Right rolling-radius deviation dr_R \[m\] from r0.
-pub const WHEELSET_RADIUS_DEVIATION_RIGHT: Limit = quantity(
+pub static WHEELSET_RADIUS_DEVIATION_RIGHT: Limit = quantity(
     "kinematics.straight_track.radii.given.right",
     "Right rolling-radius deviation dr_R",
     "dr_R",
@@ -823,7 +829,7 @@ pub const WHEELSET_RADIUS_DEVIATION_RIGHT: Limit = quantity(
     0.05,
 );
 /// Left contact angle gamma_L \[rad\].
-pub const WHEELSET_CONTACT_ANGLE_LEFT: Limit = quantity(
+pub static WHEELSET_CONTACT_ANGLE_LEFT: Limit = quantity(
     "kinematics.straight_track.contact_angle.left",
     "Left contact angle γL",
     "gamma_L",
@@ -832,7 +838,7 @@ pub const WHEELSET_CONTACT_ANGLE_LEFT: Limit = quantity(
     1.4,
 );
 /// Right contact angle gamma_R \[rad\].
-pub const WHEELSET_CONTACT_ANGLE_RIGHT: Limit = quantity(
+pub static WHEELSET_CONTACT_ANGLE_RIGHT: Limit = quantity(
     "kinematics.straight_track.contact_angle.right",
     "Right contact angle γR",
     "gamma_R",
@@ -841,7 +847,7 @@ pub const WHEELSET_CONTACT_ANGLE_RIGHT: Limit = quantity(
     1.4,
 );
 /// Kalker's characteristic length c_L = sqrt(ab) \[m\] of the left contact.
-pub const WHEELSET_CONTACT_C_LEFT: Limit = quantity(
+pub static WHEELSET_CONTACT_C_LEFT: Limit = quantity(
     "kinematics.straight_track.contact_c.left",
     "Left contact c = √(ab)",
     "c_L",
@@ -850,7 +856,7 @@ pub const WHEELSET_CONTACT_C_LEFT: Limit = quantity(
     1.0,
 );
 /// Kalker's characteristic length c_R = sqrt(ab) \[m\] of the right contact.
-pub const WHEELSET_CONTACT_C_RIGHT: Limit = quantity(
+pub static WHEELSET_CONTACT_C_RIGHT: Limit = quantity(
     "kinematics.straight_track.contact_c.right",
     "Right contact c = √(ab)",
     "c_R",
@@ -859,7 +865,7 @@ pub const WHEELSET_CONTACT_C_RIGHT: Limit = quantity(
     1.0,
 );
 /// Signed curve radius R \[m\], > 0 for a curve to the left.
-pub const CURVE_RADIUS: Limit = {
+pub static CURVE_RADIUS: Limit = {
     let mut l = quantity(
         "kinematics.curve.curve_radius",
         "Curve radius R (> 0 curve to the left)",
@@ -872,7 +878,7 @@ pub const CURVE_RADIUS: Limit = {
     l
 };
 /// Vehicle speed V [m/s] of the wheel-speed description.
-pub const WHEEL_SPEEDS_SPEED: Limit = quantity(
+pub static WHEEL_SPEEDS_SPEED: Limit = quantity(
     "kinematics.wheel_speeds.speed",
     "Vehicle speed V",
     "V",
@@ -881,7 +887,7 @@ pub const WHEEL_SPEEDS_SPEED: Limit = quantity(
     SPEED.max,
 );
 /// Left wheel angular speed omega_L [rad/s].
-pub const WHEEL_SPEEDS_ANGULAR_SPEED_LEFT: Limit = quantity(
+pub static WHEEL_SPEEDS_ANGULAR_SPEED_LEFT: Limit = quantity(
     "kinematics.wheel_speeds.angular_speed.left",
     "Left wheel angular speed ωL",
     "omega_L",
@@ -890,7 +896,7 @@ pub const WHEEL_SPEEDS_ANGULAR_SPEED_LEFT: Limit = quantity(
     2000.0,
 );
 /// Right wheel angular speed omega_R [rad/s].
-pub const WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT: Limit = quantity(
+pub static WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT: Limit = quantity(
     "kinematics.wheel_speeds.angular_speed.right",
     "Right wheel angular speed ωR",
     "omega_R",
@@ -899,7 +905,7 @@ pub const WHEEL_SPEEDS_ANGULAR_SPEED_RIGHT: Limit = quantity(
     2000.0,
 );
 /// Left rolling radius r_L \[m\].
-pub const WHEEL_SPEEDS_ROLLING_RADIUS_LEFT: Limit = quantity(
+pub static WHEEL_SPEEDS_ROLLING_RADIUS_LEFT: Limit = quantity(
     "kinematics.wheel_speeds.rolling_radius.left",
     "Left rolling radius rL",
     "r_L",
@@ -908,7 +914,7 @@ pub const WHEEL_SPEEDS_ROLLING_RADIUS_LEFT: Limit = quantity(
     1.5,
 );
 /// Right rolling radius r_R \[m\].
-pub const WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT: Limit = quantity(
+pub static WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT: Limit = quantity(
     "kinematics.wheel_speeds.rolling_radius.right",
     "Right rolling radius rR",
     "r_R",
@@ -917,7 +923,7 @@ pub const WHEEL_SPEEDS_ROLLING_RADIUS_RIGHT: Limit = quantity(
     1.5,
 );
 /// Half the lateral distance between the contacts l0 \[m\].
-pub const WHEEL_SPEEDS_HALF_CONTACT_DISTANCE: Limit = quantity(
+pub static WHEEL_SPEEDS_HALF_CONTACT_DISTANCE: Limit = quantity(
     "kinematics.wheel_speeds.half_contact_distance",
     "Half contact distance l0",
     "l0",
@@ -926,7 +932,7 @@ pub const WHEEL_SPEEDS_HALF_CONTACT_DISTANCE: Limit = quantity(
     1.5,
 );
 /// Lateral velocity y' [m/s].
-pub const WHEEL_SPEEDS_LATERAL_VELOCITY: Limit = quantity(
+pub static WHEEL_SPEEDS_LATERAL_VELOCITY: Limit = quantity(
     "kinematics.wheel_speeds.lateral_velocity",
     "Lateral velocity y'",
     "y'",
@@ -935,7 +941,7 @@ pub const WHEEL_SPEEDS_LATERAL_VELOCITY: Limit = quantity(
     10.0,
 );
 /// Yaw angle psi \[rad\] (seed 002 goes to 0.925 rad).
-pub const WHEEL_SPEEDS_YAW_ANGLE: Limit = quantity(
+pub static WHEEL_SPEEDS_YAW_ANGLE: Limit = quantity(
     "kinematics.wheel_speeds.yaw_angle",
     "Yaw angle ψ",
     "psi",
@@ -944,7 +950,7 @@ pub const WHEEL_SPEEDS_YAW_ANGLE: Limit = quantity(
     1.0,
 );
 /// Yaw rate psi' [rad/s].
-pub const WHEEL_SPEEDS_YAW_RATE: Limit = quantity(
+pub static WHEEL_SPEEDS_YAW_RATE: Limit = quantity(
     "kinematics.wheel_speeds.yaw_rate",
     "Yaw rate ψ'",
     "psi'",
@@ -953,7 +959,7 @@ pub const WHEEL_SPEEDS_YAW_RATE: Limit = quantity(
     10.0,
 );
 /// Left contact angle gamma_L \[rad\].
-pub const WHEEL_SPEEDS_CONTACT_ANGLE_LEFT: Limit = quantity(
+pub static WHEEL_SPEEDS_CONTACT_ANGLE_LEFT: Limit = quantity(
     "kinematics.wheel_speeds.contact_angle.left",
     "Left contact angle γL",
     "gamma_L",
@@ -962,7 +968,7 @@ pub const WHEEL_SPEEDS_CONTACT_ANGLE_LEFT: Limit = quantity(
     1.4,
 );
 /// Right contact angle gamma_R \[rad\].
-pub const WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT: Limit = quantity(
+pub static WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT: Limit = quantity(
     "kinematics.wheel_speeds.contact_angle.right",
     "Right contact angle γR",
     "gamma_R",
@@ -976,7 +982,7 @@ pub const WHEEL_SPEEDS_CONTACT_ANGLE_RIGHT: Limit = quantity(
 // named by their argument or by `seed003.<field>`.
 
 /// Seed 003: nominal rolling radius r \[m\].
-pub const SEED003_NOMINAL_ROLLING_RADIUS: Limit = quantity(
+pub static SEED003_NOMINAL_ROLLING_RADIUS: Limit = quantity(
     "seed003.nominal_rolling_radius",
     "Nominal rolling radius r",
     "r",
@@ -985,7 +991,7 @@ pub const SEED003_NOMINAL_ROLLING_RADIUS: Limit = quantity(
     1.5,
 );
 /// Seed 003: gamma, conicity and contact angle \[rad\].
-pub const SEED003_GAMMA: Limit = quantity(
+pub static SEED003_GAMMA: Limit = quantity(
     "seed003.gamma",
     "Conicity and contact angle γ",
     "gamma",
@@ -994,7 +1000,7 @@ pub const SEED003_GAMMA: Limit = quantity(
     1.4,
 );
 /// Seed 003: shift y_c of the instant rolling circle \[m\].
-pub const SEED003_ROLLING_CIRCLE_SHIFT: Limit = quantity(
+pub static SEED003_ROLLING_CIRCLE_SHIFT: Limit = quantity(
     "seed003.rolling_circle_shift",
     "Rolling-circle shift y_c",
     "y_c",
@@ -1003,7 +1009,7 @@ pub const SEED003_ROLLING_CIRCLE_SHIFT: Limit = quantity(
     0.1,
 );
 /// Seed 003: distance e_c from the wheelset centre to the rolling circle \[m\].
-pub const SEED003_HALF_CONTACT_DISTANCE: Limit = quantity(
+pub static SEED003_HALF_CONTACT_DISTANCE: Limit = quantity(
     "seed003.half_contact_distance",
     "Half contact distance e_c",
     "e_c",
@@ -1012,7 +1018,7 @@ pub const SEED003_HALF_CONTACT_DISTANCE: Limit = quantity(
     1.5,
 );
 /// Seed 003: forward speed v [m/s].
-pub const SEED003_SPEED: Limit = quantity(
+pub static SEED003_SPEED: Limit = quantity(
     "seed003.speed",
     "Forward speed v",
     "v",
@@ -1021,9 +1027,9 @@ pub const SEED003_SPEED: Limit = quantity(
     SPEED.max,
 );
 /// Seed 003: time t \[s\].
-pub const SEED003_TIME: Limit = quantity("seed003.time", "Time t", "t", "s", 0.0, 1e4);
+pub static SEED003_TIME: Limit = quantity("seed003.time", "Time t", "t", "s", 0.0, 1e4);
 /// Seed 003: yaw angle alpha_s \[rad\].
-pub const SEED003_YAW_ANGLE: Limit = quantity(
+pub static SEED003_YAW_ANGLE: Limit = quantity(
     "seed003.yaw_angle",
     "Yaw angle α_s",
     "alpha_s",
@@ -1032,7 +1038,7 @@ pub const SEED003_YAW_ANGLE: Limit = quantity(
     0.2,
 );
 /// Seed 003: yaw rate alpha_v [rad/s].
-pub const SEED003_YAW_RATE: Limit = quantity(
+pub static SEED003_YAW_RATE: Limit = quantity(
     "seed003.yaw_rate",
     "Yaw rate α_v",
     "alpha_v",
@@ -1041,7 +1047,7 @@ pub const SEED003_YAW_RATE: Limit = quantity(
     10.0,
 );
 /// Seed 003: lateral velocity y_cv [m/s].
-pub const SEED003_LATERAL_VELOCITY: Limit = quantity(
+pub static SEED003_LATERAL_VELOCITY: Limit = quantity(
     "seed003.lateral_velocity",
     "Lateral velocity y_cv",
     "y_cv",
@@ -1050,12 +1056,13 @@ pub const SEED003_LATERAL_VELOCITY: Limit = quantity(
     10.0,
 );
 /// Seed 003 eq. 2: axle spacing a_p \[m\].
-pub const AXLE_SPACING: Limit = quantity("axle_spacing", "Axle spacing a_p", "a_p", "m", 0.5, 30.0);
+pub static AXLE_SPACING: Limit =
+    quantity("axle_spacing", "Axle spacing a_p", "a_p", "m", 0.5, 30.0);
 /// Seed 003 eq. 2: curve radius R \[m\] (unsigned geometry).
-pub const YAW_RANGE_CURVE_RADIUS: Limit =
+pub static YAW_RANGE_CURVE_RADIUS: Limit =
     quantity("curve_radius", "Curve radius R", "R", "m", 10.0, 1e6);
 /// Seed 003 eq. 2: lateral shift y \[m\].
-pub const YAW_RANGE_LATERAL_DISPLACEMENT: Limit = quantity(
+pub static YAW_RANGE_LATERAL_DISPLACEMENT: Limit = quantity(
     "lateral_displacement",
     "Lateral displacement y",
     "y",
@@ -1064,7 +1071,7 @@ pub const YAW_RANGE_LATERAL_DISPLACEMENT: Limit = quantity(
     0.1,
 );
 /// Seed 003 eq. 2: the sine of alpha_s, (a_p^2 + 2 R y - y^2) / (2 R a_p).
-pub const YAW_RANGE_SINE: Limit = quantity(
+pub static YAW_RANGE_SINE: Limit = quantity(
     "alpha_s",
     "sin α_s = (a_p² + 2 R y − y²) / (2 R a_p)",
     "(a_p^2 + 2 R y - y^2) / (2 R a_p)",
@@ -1073,10 +1080,10 @@ pub const YAW_RANGE_SINE: Limit = quantity(
     1.0,
 );
 /// Planar lateral creepage eta0 [-] before the contact-angle family.
-pub const PLANAR_LATERAL_CREEPAGE: Limit =
+pub static PLANAR_LATERAL_CREEPAGE: Limit =
     quantity("eta0", "Planar lateral creepage η0", "eta0", "", -1.0, 1.0);
 /// Contact angle gamma \[rad\] of the lateral-family conversion.
-pub const CONTACT_ANGLE: Limit = quantity(
+pub static CONTACT_ANGLE: Limit = quantity(
     "contact_angle",
     "Contact angle γ",
     "gamma",
@@ -1085,12 +1092,12 @@ pub const CONTACT_ANGLE: Limit = quantity(
     1.4,
 );
 /// Length L \[m\] that makes the spin dimensionless in seed 002's total.
-pub const SPIN_LENGTH: Limit = quantity("spin_length", "Spin length L", "L", "m", 0.0, 1.0);
+pub static SPIN_LENGTH: Limit = quantity("spin_length", "Spin length L", "L", "m", 0.0, 1.0);
 
 // ---- constant creep coefficients ----
 
 /// Constant-coefficient model: longitudinal f11 \[N\].
-pub const CONSTANT_F11: Limit = quantity(
+pub static CONSTANT_F11: Limit = quantity(
     "constant_coefficient.f11",
     "Longitudinal coefficient f11",
     "f11",
@@ -1099,7 +1106,7 @@ pub const CONSTANT_F11: Limit = quantity(
     1e10,
 );
 /// Constant-coefficient model: lateral f22 \[N\].
-pub const CONSTANT_F22: Limit = quantity(
+pub static CONSTANT_F22: Limit = quantity(
     "constant_coefficient.f22",
     "Lateral coefficient f22",
     "f22",
@@ -1108,7 +1115,7 @@ pub const CONSTANT_F22: Limit = quantity(
     1e10,
 );
 /// Constant-coefficient model: lateral/spin coupling f23 [N m].
-pub const CONSTANT_F23: Limit = quantity(
+pub static CONSTANT_F23: Limit = quantity(
     "constant_coefficient.f23",
     "Lateral/spin coefficient f23",
     "f23",
@@ -1117,7 +1124,7 @@ pub const CONSTANT_F23: Limit = quantity(
     1e9,
 );
 /// Constant-coefficient model: spin f33 [N m^2] (default 0).
-pub const CONSTANT_F33: Limit = with_default(
+pub static CONSTANT_F33: Limit = with_default(
     quantity(
         "constant_coefficient.f33",
         "Spin coefficient f33",
@@ -1129,7 +1136,7 @@ pub const CONSTANT_F33: Limit = with_default(
     0.0,
 );
 /// Tangential force F_t \[N\] of the load at the adhesion limit.
-pub const TANGENTIAL_FORCE: Limit = quantity(
+pub static TANGENTIAL_FORCE: Limit = quantity(
     "tangential_force",
     "Tangential force F_t",
     "F_t",

@@ -15,12 +15,13 @@
 //! let mut case = preset_case(0).unwrap();
 //! assert_eq!(display_text(&case, "normal_load").unwrap(), "100");
 //! set_input(&mut case, "normal_load", "120.5").unwrap();
-//! assert_eq!(case["normal_load"], 120500.0);
+//! assert_eq!(case.normal_load, 120500.0);
 //! let e = set_input(&mut case, "normal_load", "-1").unwrap_err();
 //! assert_eq!(e.field(), "normal_load");
 //! ```
 
 use crate::case::{parse_case, ExactReport, Report};
+use crate::case::{Case, ContactInput, KinematicsInput, StressOptions};
 use crate::error::InputError;
 use crate::exact::ExactOptions;
 use crate::fastsim::FastsimOptions;
@@ -29,8 +30,8 @@ use crate::laws::LawParams;
 use crate::limits::{self, Limit};
 use crate::map::Element;
 use crate::model::{ModelKind, MODELS};
+use crate::sweep::{SweepDirection, SweepSpec};
 use serde::Serialize;
-use serde_json::{json, Value};
 
 /// When an input is shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -61,7 +62,7 @@ pub struct PageInput {
 }
 
 /// The page's inputs, in display order.
-pub const PAGE_INPUTS: &[PageInput] = &[
+pub static PAGE_INPUTS: &[PageInput] = &[
     PageInput {
         key: "ba",
         group: "contact",
@@ -308,87 +309,121 @@ fn shifted_text(v: f64, shift: i32) -> String {
     format!("{shown}")
 }
 
-fn get_path<'a>(case: &'a Value, path: &str) -> Option<&'a Value> {
-    path.split('.').try_fold(case, |v, k| v.get(k))
+/// A number of the case an input edits.
+enum Slot<'a> {
+    /// A plain number.
+    Num(&'a mut f64),
+    /// A number that may be absent (a flat surface, a modulus not given).
+    Opt(&'a mut Option<f64>),
+    /// A count.
+    Count(&'a mut usize),
+    /// The FASTSIM grid: one box sets both sides.
+    Grid(&'a mut usize, &'a mut usize),
 }
 
-fn set_path(case: &mut Value, path: &str, value: Value) {
-    let mut v = case;
-    let keys: Vec<&str> = path.split('.').collect();
-    for k in &keys[..keys.len() - 1] {
-        if !v.get(*k).is_some_and(Value::is_object) {
-            v[*k] = json!({});
+/// The number `field` edits in `case`, when the case has it.
+fn slot<'a>(case: &'a mut Case, field: &str) -> Option<Slot<'a>> {
+    use ContactInput as C;
+    Some(match (field, &mut case.contact) {
+        ("contact.shape.b_over_a", C::Shape(s)) => Slot::Num(&mut s.b_over_a),
+        ("contact.shape.curvature_sum", C::Shape(s)) => Slot::Num(&mut s.curvature_sum),
+        ("contact.radii.wheel_rolling", C::Radii(r)) => Slot::Opt(&mut r.wheel_rolling),
+        ("contact.radii.wheel_transverse", C::Radii(r)) => Slot::Opt(&mut r.wheel_transverse),
+        ("contact.radii.rail_transverse", C::Radii(r)) => Slot::Opt(&mut r.rail_transverse),
+        ("contact.radii.rail_longitudinal", C::Radii(r)) => Slot::Opt(&mut r.rail_longitudinal),
+        ("contact.curvatures.a", C::Curvatures(c)) => Slot::Num(&mut c.a),
+        ("contact.curvatures.b", C::Curvatures(c)) => Slot::Num(&mut c.b),
+        ("contact.semi_axes.a", C::SemiAxes(e)) => Slot::Num(&mut e.a),
+        ("contact.semi_axes.b", C::SemiAxes(e)) => Slot::Num(&mut e.b),
+        ("normal_load", _) => Slot::Num(&mut case.normal_load),
+        ("friction", _) => Slot::Num(&mut case.friction),
+        ("speed", _) => Slot::Num(&mut case.speed),
+        ("material.youngs_modulus", _) if case.material.shear_modulus.is_none() => {
+            Slot::Opt(&mut case.material.youngs_modulus)
         }
-        v = &mut v[*k];
-    }
-    v[keys[keys.len() - 1]] = value;
+        ("material.shear_modulus", _) if case.material.shear_modulus.is_some() => {
+            Slot::Opt(&mut case.material.shear_modulus)
+        }
+        ("material.poisson_ratio", _) => Slot::Num(&mut case.material.poisson_ratio),
+        ("creepage.longitudinal", _) => Slot::Num(&mut case.creepage.longitudinal),
+        ("creepage.lateral", _) => Slot::Num(&mut case.creepage.lateral),
+        ("creepage.spin", _) => Slot::Num(&mut case.creepage.spin),
+        ("fastsim.nx", _) => Slot::Grid(&mut case.fastsim.nx, &mut case.fastsim.ny),
+        ("exact.n", _) => Slot::Count(&mut case.exact.as_mut()?.n),
+        _ => return None,
+    })
 }
 
 /// The text an input shows for its field of `case` (display units; empty
-/// for a null radius), or None when the case does not have that field (an
-/// input of another contact mode).
-pub fn display_text(case: &Value, field: &str) -> Option<String> {
-    let p = page_input(field)?;
-    let d = p.limit.display?;
-    match get_path(case, field)? {
-        Value::Null => Some(String::new()),
-        v => v.as_f64().map(|x| shifted_text(x, decade(d.factor))),
-    }
+/// for a flat surface), or None when the case does not give that field
+/// (an input of another contact mode).
+pub fn display_text(case: &Case, field: &str) -> Option<String> {
+    let d = page_input(field)?.limit.display?;
+    let mut c = case.clone();
+    let v = match slot(&mut c, field)? {
+        Slot::Num(v) => *v,
+        Slot::Opt(v) => match *v {
+            Some(v) => v,
+            // Young's modulus not given: the default steel's.
+            None if field == limits::YOUNGS_MODULUS.field => limits::YOUNGS_MODULUS.default?,
+            None => return Some(String::new()),
+        },
+        Slot::Count(n) | Slot::Grid(n, _) => *n as f64,
+    };
+    Some(shifted_text(v, decade(d.factor)))
 }
 
 /// Reads the text of an input (number box, slider or URL key) in display
-/// units into `case` (SI). Empty is null where the field allows it.
+/// units into `case` (SI). Empty is a flat surface where the field allows
+/// it.
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming the field for text that is not a plain
-/// decimal number (`0x10`, `NaN`, `Infinity`, words) or empty where a
-/// number is needed; [`InputError::OutOfRange`] for a number outside the
-/// field's range (the message gives the range). The case is unchanged on
-/// error.
-pub fn set_input(case: &mut Value, field: &str, text: &str) -> Result<(), InputError> {
-    let p = page_input(field).ok_or_else(|| InputError::Invalid {
+/// decimal number (`0x10`, `NaN`, `Infinity`, words), empty where a number
+/// is needed, or a field the case does not have (another contact mode);
+/// [`InputError::OutOfRange`] for a number outside the field's range (the
+/// message gives the range). The case is unchanged on error.
+pub fn set_input(case: &mut Case, field: &str, text: &str) -> Result<(), InputError> {
+    let invalid = |message: String| InputError::Invalid {
         field: field.to_string().into(),
-        message: "not an input of the page".into(),
-    })?;
-    let l = p.limit;
-    let d = l.display.ok_or_else(|| InputError::Invalid {
-        field: field.to_string().into(),
-        message: "not an input of the page".into(),
-    })?;
+        message: message.into(),
+    };
+    let l = page_input(field)
+        .map(|p| p.limit)
+        .ok_or_else(|| invalid("not an input of the page".into()))?;
+    let d = l
+        .display
+        .ok_or_else(|| invalid("not an input of the page".into()))?;
     let text = text.trim();
     let unit = if d.unit.is_empty() {
         String::new()
     } else {
         format!(" in {}", d.unit)
     };
-    if text.is_empty() {
-        if l.nullable {
-            set_path(case, field, Value::Null);
-            return Ok(());
+    let value = if text.is_empty() {
+        if !l.nullable {
+            return Err(invalid(format!(
+                "enter a number{unit} (allowed {})",
+                l.allowed()
+            )));
         }
-        return Err(InputError::Invalid {
-            field: l.field.into(),
-            message: format!("enter a number{unit} (allowed {})", l.allowed()).into(),
-        });
-    }
-    let v = parse_shifted(text, decade(d.factor)).ok_or_else(|| InputError::Invalid {
-        field: l.field.into(),
-        message: format!(
-            "\"{}\" is not a number: enter a decimal number{unit} (allowed {})",
-            text.chars().take(24).collect::<String>(),
-            l.allowed()
-        )
-        .into(),
-    })?;
-    let v = l.check(v)?;
-    set_path(
-        case,
-        field,
-        if l.integer { json!(v as u64) } else { json!(v) },
-    );
-    if field == limits::FASTSIM_NX.field {
-        // One box sets the square grid.
-        set_path(case, limits::FASTSIM_NY.field, json!(v as u64));
+        None
+    } else {
+        let v = parse_shifted(text, decade(d.factor)).ok_or_else(|| {
+            invalid(format!(
+                "\"{}\" is not a number: enter a decimal number{unit} (allowed {})",
+                text.chars().take(24).collect::<String>(),
+                l.allowed()
+            ))
+        })?;
+        Some(l.check(v)?)
+    };
+    match (slot(case, field), value) {
+        (Some(Slot::Num(x)), Some(v)) => *x = v,
+        (Some(Slot::Opt(x)), v) => *x = v,
+        (Some(Slot::Count(n)), Some(v)) => *n = v as usize,
+        (Some(Slot::Grid(nx, ny)), Some(v)) => (*nx, *ny) = (v as usize, v as usize),
+        _ => return Err(invalid("this case does not give this field".into())),
     }
     Ok(())
 }
@@ -428,88 +463,138 @@ pub fn slider_position(field: &str, text: &str) -> Option<f64> {
     }
 }
 
+/// The keys of an enum's serde names, for the choices.
+fn key_of<T: Serialize>(v: &T) -> String {
+    serde_json::to_string(v)
+        .unwrap_or_default()
+        .trim_matches('"')
+        .to_string()
+}
+
 /// Sets a choice (`kalker.method`, `fastsim.bound`, `fastsim.flexibility`,
 /// `exact.scheme`).
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming the field, with the allowed values.
-pub fn set_choice(case: &mut Value, field: &str, value: &str) -> Result<(), InputError> {
-    let allowed: &[&str] = match field {
-        "kalker.method" => &["table", "handbook_fit", "closed_form"],
-        "fastsim.bound" => &["elliptic", "parabolic"],
-        "fastsim.flexibility" => &["three", "one", "blended"],
-        "exact.scheme" => &["second_order", "first_order"],
-        _ => {
-            return Err(InputError::Invalid {
-                field: field.to_string().into(),
-                message: "not a choice of the page".into(),
-            })
-        }
+pub fn set_choice(case: &mut Case, field: &str, value: &str) -> Result<(), InputError> {
+    use crate::exact::ExactScheme as S;
+    use crate::fastsim::{Flexibility as F, TractionBound as B};
+    use crate::kalker::KalkerMethod as K;
+    let bad = |allowed: &str| InputError::Invalid {
+        field: field.to_string().into(),
+        message: format!(
+            "\"{}\" is not one of {allowed}",
+            value.chars().take(24).collect::<String>()
+        )
+        .into(),
     };
-    if !allowed.contains(&value) {
-        return Err(InputError::Invalid {
-            field: field.to_string().into(),
-            message: format!(
-                "\"{}\" is not one of {}",
-                value.chars().take(24).collect::<String>(),
-                allowed.join(", ")
-            )
-            .into(),
-        });
+    match field {
+        "kalker.method" => {
+            case.kalker.method = match value {
+                "table" => K::Table,
+                "handbook_fit" => K::HandbookFit,
+                "closed_form" => K::ClosedForm,
+                _ => return Err(bad("table, handbook_fit, closed_form")),
+            }
+        }
+        "fastsim.bound" => {
+            case.fastsim.bound = match value {
+                "elliptic" => B::Elliptic,
+                "parabolic" => B::Parabolic,
+                _ => return Err(bad("elliptic, parabolic")),
+            }
+        }
+        "fastsim.flexibility" => {
+            case.fastsim.flexibility = match value {
+                "three" => F::Three,
+                "one" => F::One,
+                "blended" => F::Blended,
+                _ => return Err(bad("three, one, blended")),
+            }
+        }
+        "exact.scheme" => {
+            let scheme = match value {
+                "second_order" => S::SecondOrder,
+                "first_order" => S::FirstOrder,
+                _ => return Err(bad("second_order, first_order")),
+            };
+            if let Some(e) = case.exact.as_mut() {
+                e.scheme = scheme;
+            }
+        }
+        _ => return Err(bad("a choice of the page")),
     }
-    set_path(case, field, json!(value));
     Ok(())
 }
 
-/// The choice's value in `case` (for the page's selects).
-pub fn choice(case: &Value, field: &str) -> Option<String> {
-    get_path(case, field)?.as_str().map(str::to_string)
+/// A choice's value in `case` (for the page's selects).
+pub fn choice(case: &Case, field: &str) -> Option<String> {
+    Some(match field {
+        "kalker.method" => key_of(&case.kalker.method),
+        "fastsim.bound" => key_of(&case.fastsim.bound),
+        "fastsim.flexibility" => key_of(&case.fastsim.flexibility),
+        "exact.scheme" => key_of(&case.exact.as_ref()?.scheme),
+        _ => return None,
+    })
 }
 
 /// How the case gives its contact: `shape`, `radii`, `curvatures` or
 /// `semi_axes`.
-pub fn contact_mode(case: &Value) -> Option<String> {
-    case.get("contact")?.as_object()?.keys().next().cloned()
+pub fn contact_mode(case: &Case) -> &'static str {
+    match case.contact {
+        ContactInput::Shape(_) => "shape",
+        ContactInput::Radii(_) => "radii",
+        ContactInput::Curvatures(_) => "curvatures",
+        ContactInput::SemiAxes(_) => "semi_axes",
+    }
 }
 
 /// Gives the contact another way, keeping the ellipse where the new way
 /// can say it (semi-axes always; curvatures and shape from the current
 /// Hertz solution, when the contact came from one); otherwise, and for
 /// radii (which the ellipse does not determine), it starts from the first
-/// preset's contact.
+/// preset's contact (radii: a 460 mm wheel on a 300 mm rail head).
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming `contact` for an unknown mode.
-pub fn set_contact_mode(case: &mut Value, mode: &str) -> Result<(), InputError> {
-    if contact_mode(case).as_deref() == Some(mode) {
+pub fn set_contact_mode(case: &mut Case, mode: &str) -> Result<(), InputError> {
+    use crate::case::{Curvatures, SemiAxes, Shape};
+    if contact_mode(case) == mode {
         return Ok(());
     }
-    let report = serde_json::to_string(case)
-        .ok()
-        .and_then(|t| parse_case(&t).ok())
-        .and_then(|c| c.evaluate().ok());
-    let first = preset_case(0).unwrap_or(Value::Null);
-    let default_of = |m: &str| -> Value {
-        match m {
-            "radii" => json!({"wheel_rolling": 0.46, "wheel_transverse": null,
-                              "rail_transverse": 0.3, "rail_longitudinal": null}),
-            _ => first["contact"][m].clone(),
+    let report = case.evaluate().ok();
+    let curvatures = report
+        .as_ref()
+        .and_then(|r| Some((r.contact.curvature_a?, r.contact.curvature_b?)));
+    // The first preset's wheel (0.46 m) on its rail head (0.3 m).
+    let (a0, b0) = (1.0 / 0.92, 1.0 / 0.6);
+    case.contact = match mode {
+        "semi_axes" => match &report {
+            Some(r) => ContactInput::SemiAxes(SemiAxes {
+                a: r.contact.a,
+                b: r.contact.b,
+            }),
+            None => ContactInput::SemiAxes(SemiAxes { a: 0.006, b: 0.006 }),
+        },
+        "curvatures" => {
+            let (a, b) = curvatures.unwrap_or((a0, b0));
+            ContactInput::Curvatures(Curvatures { a, b })
         }
-    };
-    let contact = match (mode, &report) {
-        ("semi_axes", Some(r)) => json!({"a": r.contact.a, "b": r.contact.b}),
-        ("curvatures", Some(r)) => match (r.contact.curvature_a, r.contact.curvature_b) {
-            (Some(a), Some(b)) => json!({"a": a, "b": b}),
-            _ => json!({"a": 1.0 / 0.92, "b": 1.0 / 0.6}),
+        "shape" => match (&report, curvatures) {
+            (Some(r), Some((a, b))) => ContactInput::Shape(Shape {
+                b_over_a: r.contact.b_over_a,
+                curvature_sum: a + b,
+            }),
+            _ => ContactInput::Shape(Shape {
+                b_over_a: 0.752,
+                curvature_sum: 2.754,
+            }),
         },
-        ("shape", Some(r)) => match (r.contact.curvature_a, r.contact.curvature_b) {
-            (Some(a), Some(b)) => json!({"b_over_a": r.contact.b_over_a, "curvature_sum": a + b}),
-            _ => default_of("shape"),
-        },
-        ("semi_axes" | "curvatures" | "shape" | "radii", _) => match mode {
-            "curvatures" => json!({"a": 1.0 / 0.92, "b": 1.0 / 0.6}),
-            m => default_of(m),
-        },
+        "radii" => ContactInput::Radii(crate::hertz::ContactRadii {
+            wheel_rolling: Some(0.46),
+            rail_transverse: Some(0.3),
+            ..Default::default()
+        }),
         _ => {
             return Err(InputError::Invalid {
                 field: "contact".into(),
@@ -521,17 +606,13 @@ pub fn set_contact_mode(case: &mut Value, mode: &str) -> Result<(), InputError> 
             })
         }
     };
-    case["contact"] = json!({ mode: contact });
     Ok(())
 }
 
 /// `youngs` or `shear`: how the case gives the modulus (Young's when it
 /// gives neither, the default steel).
-pub fn modulus_kind(case: &Value) -> &'static str {
-    if case["material"]
-        .get("shear_modulus")
-        .is_some_and(|v| !v.is_null())
-    {
+pub fn modulus_kind(case: &Case) -> &'static str {
+    if case.material.shear_modulus.is_some() {
         "shear"
     } else {
         "youngs"
@@ -539,36 +620,24 @@ pub fn modulus_kind(case: &Value) -> &'static str {
 }
 
 /// Gives the modulus as Young's (`youngs`) or the shear modulus
-/// (`shear`), converting the value (E = 2 G (1 + nu)).
+/// (`shear`), converting the value (E = 2 G (1 + nu), as the core does).
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming `material` for an unknown kind.
-pub fn set_modulus_kind(case: &mut Value, kind: &str) -> Result<(), InputError> {
-    if modulus_kind(case) == kind {
-        if case["material"].get("youngs_modulus").is_none() && kind == "youngs" {
-            set_path(case, "material.youngs_modulus", json!(2.1e11));
-        }
-        return Ok(());
-    }
-    let nu = case["material"]["poisson_ratio"].as_f64().unwrap_or(0.28);
-    let material = case["material"].as_object_mut();
-    let Some(m) = material else {
-        return Err(InputError::Invalid {
-            field: "material".into(),
-            message: "the case has no material".into(),
-        });
-    };
+pub fn set_modulus_kind(case: &mut Case, kind: &str) -> Result<(), InputError> {
+    let m = &mut case.material;
+    let nu = m.poisson_ratio;
+    let steel = limits::YOUNGS_MODULUS.default.unwrap_or(2.1e11);
     match kind {
-        "youngs" => {
-            let g = m.remove("shear_modulus").and_then(|v| v.as_f64());
-            let e = g.map_or(2.1e11, |g| 2.0 * g * (1.0 + nu));
-            m.insert("youngs_modulus".into(), json!(e));
+        "youngs" if m.shear_modulus.is_some() => {
+            let g = m.shear_modulus.take().unwrap_or(steel / (2.0 * (1.0 + nu)));
+            m.youngs_modulus = Some(2.0 * g * (1.0 + nu));
         }
-        "shear" => {
-            let e = m.remove("youngs_modulus").and_then(|v| v.as_f64());
-            let g = e.unwrap_or(2.1e11) / (2.0 * (1.0 + nu));
-            m.insert("shear_modulus".into(), json!(g));
+        "shear" if m.shear_modulus.is_none() => {
+            let e = m.youngs_modulus.take().unwrap_or(steel);
+            m.shear_modulus = Some(e / (2.0 * (1.0 + nu)));
         }
+        "youngs" | "shear" => {}
         _ => {
             return Err(InputError::Invalid {
                 field: "material".into(),
@@ -581,92 +650,75 @@ pub fn set_modulus_kind(case: &mut Value, kind: &str) -> Result<(), InputError> 
 
 /// Switches the exact theory on (an `exact` section with the defaults,
 /// unless the case has one) or off (the section goes).
-pub fn set_exact(case: &mut Value, on: bool) {
-    if let Some(o) = case.as_object_mut() {
-        if on {
-            if !o.get("exact").is_some_and(Value::is_object) {
-                o.insert(
-                    "exact".into(),
-                    serde_json::to_value(ExactOptions::default()).unwrap_or(json!({})),
-                );
-            }
-        } else {
-            o.remove("exact");
-        }
+pub fn set_exact(case: &mut Case, on: bool) {
+    if !on {
+        case.exact = None;
+    } else if case.exact.is_none() {
+        case.exact = Some(ExactOptions::default());
     }
 }
 
-/// The case as JSON text, normalised by the core (validated, every default
-/// filled in), as `railcontact eval` reads it.
+/// Reads a case's JSON text and checks it as the CLI does.
 ///
 /// # Errors
 /// The case's first bad input.
-pub fn normalise(case: &Value) -> Result<Value, InputError> {
-    let text = serde_json::to_string(case).map_err(|e| InputError::Invalid {
-        field: "case".into(),
-        message: e.to_string().into(),
-    })?;
-    let parsed = parse_case(&text)?;
-    parsed.resolve()?;
-    serde_json::to_value(&parsed).map_err(|e| InputError::Invalid {
-        field: "case".into(),
-        message: e.to_string().into(),
-    })
+pub fn read_case(text: &str) -> Result<Case, InputError> {
+    let case = parse_case(text)?;
+    case.resolve()?;
+    Ok(case)
+}
+
+/// The case as the JSON text the page hands out and exports: every
+/// default filled in, as `railcontact eval` reads it back.
+pub fn case_text(case: &Case) -> String {
+    serde_json::to_string_pretty(case).unwrap_or_default()
 }
 
 /// What a case holds that the page has no input for (kept, and used): one
 /// line each.
-pub fn kept_sections(case: &Value) -> Vec<String> {
+pub fn kept_sections(case: &Case) -> Vec<String> {
     let mut notes = Vec::new();
-    let default_laws = serde_json::to_value(LawParams::default()).unwrap_or(Value::Null);
-    if case.get("laws").is_some_and(|l| *l != default_laws) {
-        let p = &case["laws"]["polach2005"];
+    if case.laws != LawParams::default() {
+        let p = &case.laws.polach2005;
         notes.push(format!(
             "Polach 2005 parameters kA = {}, kS = {}, A = {}, B = {} s/m (laws.polach2005)",
-            p["k_a"], p["k_s"], p["a_ratio"], p["b"]
+            p.k_a, p.k_s, p.a_ratio, p.b
         ));
     }
-    let stress = &case["stress"];
-    if stress.get("model").is_some_and(|m| m != "plane_strain")
-        || stress
-            .get("points")
-            .is_some_and(|n| n.as_u64() != Some(limits::STRESS_POINTS.default_count() as u64))
-    {
+    if case.stress != StressOptions::default() {
         notes.push(format!(
             "surface-stress model {} on {} points (stress)",
-            stress["model"].as_str().unwrap_or("plane_strain"),
-            stress["points"]
+            key_of(&case.stress.model),
+            case.stress.points
         ));
     }
-    let f = &case["fastsim"];
-    if f.get("ny").is_some() && f.get("ny") != f.get("nx") {
+    let f = &case.fastsim;
+    if f.ny != f.nx {
         notes.push(format!(
             "FASTSIM grid {} × {} (fastsim.nx, fastsim.ny; the page's box sets both)",
-            f["nx"], f["ny"]
+            f.nx, f.ny
         ));
     }
-    if let Some(e) = case.get("exact").filter(|e| e.is_object()) {
+    if let Some(e) = &case.exact {
         let d = ExactOptions::default();
-        let tol = e["tolerance"].as_f64().unwrap_or(d.tolerance);
-        let it = e["max_iterations"]
-            .as_u64()
-            .unwrap_or(d.max_iterations as u64);
-        if tol != d.tolerance || it != d.max_iterations as u64 {
+        if e.tolerance != d.tolerance || e.max_iterations != d.max_iterations {
             notes.push(format!(
-                "exact-theory tolerance {tol:e} and at most {it} sweeps (exact)"
+                "exact-theory tolerance {:e} and at most {} sweeps (exact)",
+                e.tolerance, e.max_iterations
             ));
         }
     }
-    if let Some(k) = case.get("kinematics").and_then(Value::as_object) {
-        let kind = k.keys().next().map_or("?", |s| s.as_str());
+    if let Some(k) = &case.kinematics {
+        let kind = match k {
+            KinematicsInput::StraightTrack(_) => "straight_track",
+            KinematicsInput::Curve(_) => "curve",
+            KinematicsInput::WheelSpeeds(_) => "wheel_speeds",
+        };
         notes.push(format!(
             "wheelset kinematics ({kind}): the creepages of both wheels are in the exported report (kinematics)"
         ));
     }
-    if case
-        .get("constant_coefficient")
-        .is_some_and(|c| !c.is_null())
-    {
+    if case.constant_coefficient.is_some() {
         notes.push(
             "constant creep coefficients: their forces are in the exported report (constant_coefficient)"
                 .into(),
@@ -739,10 +791,9 @@ pub const PRESETS: &[(Preset, &str)] = &[
     ),
 ];
 
-/// Preset `i`'s case, normalised (None past the last preset).
-pub fn preset_case(i: usize) -> Option<Value> {
-    let (_, text) = PRESETS.get(i)?;
-    normalise(&serde_json::from_str(text).ok()?).ok()
+/// Preset `i`'s case (None past the last preset).
+pub fn preset_case(i: usize) -> Option<Case> {
+    read_case(PRESETS.get(i)?.1).ok()
 }
 
 /// The swept creepages of the curves panel, in display units.
@@ -823,7 +874,7 @@ pub const EXACT_CURVE_POINTS: usize = 21;
 /// # Errors
 /// [`InputError`] naming `sweep.to` for text that is not a number in
 /// 0 < max <= the axis's largest value, or `sweep.direction`.
-pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<Value, InputError> {
+pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<SweepSpec, InputError> {
     let (axis, factor) = sweep_axis(direction).ok_or_else(|| InputError::Invalid {
         field: "sweep.direction".into(),
         message: "not one of longitudinal, lateral, spin, combined".into(),
@@ -841,7 +892,18 @@ pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<Value, In
         });
     }
     let to = parse_shifted(max.trim(), decade(factor)).unwrap_or(v * factor);
-    Ok(json!({"direction": direction, "from": 0.0, "to": to, "points": points}))
+    let direction = match direction {
+        "lateral" => SweepDirection::Lateral,
+        "spin" => SweepDirection::Spin,
+        "combined" => SweepDirection::Combined,
+        _ => SweepDirection::Longitudinal,
+    };
+    Ok(SweepSpec {
+        direction,
+        from: 0.0,
+        to,
+        points,
+    })
 }
 
 // ---- formatted outputs ----
@@ -1165,25 +1227,27 @@ mod tests {
             let Some(text) = display_text(&case, p.limit.field) else {
                 continue;
             };
-            let before = get_path(&case, p.limit.field).cloned();
+            let before = case.clone();
             set_input(&mut case, p.limit.field, &text).unwrap();
-            assert_eq!(get_path(&case, p.limit.field).cloned(), before, "{}", p.key);
+            assert_eq!(case, before, "{}", p.key);
         }
         // Awkward decimals survive the unit shift to the last bit.
-        for (field, text, si) in [
-            ("creepage.longitudinal", "1.5", 1.5e-3),
-            ("creepage.lateral", "0.1", 1e-4),
-            ("contact.radii.wheel_rolling", "460.3", 0.4603),
-            ("normal_load", "0.3", 300.0),
-        ] {
-            set_input(&mut case, field, text).unwrap();
-            assert_eq!(
-                get_path(&case, field).unwrap().as_f64(),
-                Some(si),
-                "{field}"
-            );
-            assert_eq!(display_text(&case, field).unwrap(), text);
-        }
+        set_input(&mut case, "creepage.longitudinal", "1.5").unwrap();
+        set_input(&mut case, "creepage.lateral", "0.1").unwrap();
+        set_input(&mut case, "contact.radii.wheel_rolling", "460.3").unwrap();
+        set_input(&mut case, "normal_load", "0.3").unwrap();
+        assert_eq!(case.creepage.longitudinal, 1.5e-3);
+        assert_eq!(case.creepage.lateral, 1e-4);
+        assert_eq!(case.normal_load, 300.0);
+        let field = "contact.radii.wheel_rolling";
+        assert_eq!(display_text(&case, field).unwrap(), "460.3");
+        let ContactInput::Radii(r) = case.contact else {
+            panic!("the flange preset gives radii")
+        };
+        assert_eq!(r.wheel_rolling, Some(0.4603));
+        set_input(&mut case, "contact.radii.rail_longitudinal", " ").unwrap();
+        let field = "contact.radii.rail_longitudinal";
+        assert_eq!(display_text(&case, field).unwrap(), "");
     }
 
     #[test]
@@ -1205,7 +1269,9 @@ mod tests {
         );
         assert_eq!(case, before);
         set_input(&mut case, "fastsim.nx", "60").unwrap();
-        assert_eq!(case["fastsim"]["ny"], 60);
+        assert_eq!((case.fastsim.nx, case.fastsim.ny), (60, 60));
+        let e = set_input(&mut case, "contact.semi_axes.a", "6").unwrap_err();
+        assert_eq!(e.field(), "contact.semi_axes.a", "not this case's contact");
     }
 
     #[test]
@@ -1222,27 +1288,22 @@ mod tests {
     #[test]
     fn contact_modes_keep_the_ellipse() {
         let mut case = preset_case(0).unwrap();
-        let a0 = parse_case(&case.to_string())
-            .unwrap()
-            .evaluate()
-            .unwrap()
-            .contact;
+        let a0 = case.evaluate().unwrap().contact;
         for mode in ["curvatures", "shape", "semi_axes"] {
             set_contact_mode(&mut case, mode).unwrap();
-            let a = parse_case(&case.to_string())
-                .unwrap()
-                .evaluate()
-                .unwrap()
-                .contact;
+            let a = case.evaluate().unwrap().contact;
             assert!((a.a / a0.a - 1.0).abs() < 1e-9, "{mode}");
         }
         set_contact_mode(&mut case, "radii").unwrap();
-        assert_eq!(contact_mode(&case).unwrap(), "radii");
+        assert_eq!(contact_mode(&case), "radii");
         assert!(set_contact_mode(&mut case, "bogus").is_err());
         set_modulus_kind(&mut case, "shear").unwrap();
         assert_eq!(modulus_kind(&case), "shear");
-        let g = case["material"]["shear_modulus"].as_f64().unwrap();
+        let g = case.material.shear_modulus.unwrap();
         assert!((g - 2.1e11 / 2.56).abs() < 1.0);
+        set_modulus_kind(&mut case, "youngs").unwrap();
+        let e = case.material.youngs_modulus.unwrap();
+        assert!((e / 2.1e11 - 1.0).abs() < 1e-15);
     }
 
     #[test]
@@ -1252,9 +1313,14 @@ mod tests {
             assert!(kept_sections(&c).is_empty(), "preset {i}");
         }
         let mut c = preset_case(0).unwrap();
-        c["laws"]["polach2005"]["k_a"] = json!(0.3);
-        c["laws"]["polach2005"]["k_s"] = json!(0.1);
-        c["kinematics"] = json!({"curve": {}});
+        c.laws.polach2005.k_a = 0.3;
+        c.laws.polach2005.k_s = 0.1;
+        c.kinematics = parse_case(
+            r#"{"normal_load": 1, "contact": {"shape": {"b_over_a": 1, "curvature_sum": 1}},
+                "kinematics": {"straight_track": {}}}"#,
+        )
+        .unwrap()
+        .kinematics;
         let notes = kept_sections(&c);
         assert_eq!(notes.len(), 2, "{notes:?}");
         assert!(notes[0].contains("kA = 0.3"));
@@ -1262,8 +1328,7 @@ mod tests {
 
     #[test]
     fn view_formats_every_model() {
-        let case = parse_case(&preset_case(3).unwrap().to_string()).unwrap();
-        let r = case.evaluate().unwrap();
+        let r = preset_case(3).unwrap().evaluate().unwrap();
         let v = view(&r, None);
         assert_eq!(v.forces.len(), MODELS.len() - 1);
         assert!(v.cells.iter().all(|(_, t)| !t.contains("NaN")));
@@ -1277,7 +1342,7 @@ mod tests {
     #[test]
     fn sweep_spec_checks_its_range() {
         let s = sweep_spec("longitudinal", "10", 100).unwrap();
-        assert_eq!(s["to"], 0.01);
+        assert_eq!(s.to, 0.01);
         assert_eq!(
             sweep_spec("spin", "0", 100).unwrap_err().field(),
             "sweep.to"

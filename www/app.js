@@ -396,7 +396,8 @@ function update(force) {
   timings.push(ms);
   if (timings.length > 200) timings.shift();
   setStatus(`Updated in ${ms.toFixed(1)} ms.`, false);
-  window.railcontactState = { case: kase, report };
+  // For the end-to-end tests: the case and the report as objects.
+  window.railcontactState = { case: JSON.parse(kase), report: JSON.parse(report) };
   writeUrl();
   return true;
 }
@@ -429,7 +430,7 @@ function fillRows(tbody, rows) {
 }
 
 function paintView() {
-  const v = calc.view();
+  const v = JSON.parse(calc.view());
   for (const [id, text] of v.cells) {
     const el = $(id);
     if (el) el.textContent = text;
@@ -529,7 +530,7 @@ function startExact(c, spec) {
   $("exact-readout").textContent = "";
   if (!exactOn) return;
   exactProgress("Exact theory: waiting for the inputs to settle…", 0);
-  const job = { c, sweep: { ...spec, points: calc.exactCurvePoints() } };
+  const job = { c, sweep: calc.exactSweepSpec(sweepDir, sweepMax) };
   exactTimer = setTimeout(() => {
     if (!exactWorker) {
       exactWorker = new Worker("exact-worker.js", { type: "module" });
@@ -560,7 +561,7 @@ function onExactMessage({ data }) {
     exactMapMs = data.ms;
     // The report of `update` has no exact section (the worker computes
     // it); its result joins the state for the tests.
-    window.railcontactState = { ...window.railcontactState, exact: data.solution.result };
+    window.railcontactState = { ...window.railcontactState, exact: JSON.parse(data.solution).result };
     paintExact();
     paintView();
     exactProgress(calc.exactStatus(exactMapMs), 0.1);
@@ -594,7 +595,8 @@ function hoverCurves(ev) {
   if (!rendered) return;
   const chart = $("curves-canvas");
   const [px, py] = backingPoint(chart, ev);
-  const h = calc.curvesHover(px, py, hiddenList());
+  const text = calc.curvesHover(px, py, hiddenList());
+  const h = text && JSON.parse(text);
   if (!h) {
     clearCrosshair();
     $("curves-readout").textContent = "";
@@ -694,17 +696,18 @@ function importCase(text) {
     showError(e, `Not imported (${e?.field ?? "case"})`);
     return;
   }
-  kase = imported.case;
-  exactOn = kase.exact != null;
+  kase = imported;
+  exactOn = calc.choice(kase, "exact.scheme") !== undefined;
   bad.clear();
   refreshForm(true);
   buildToggles();
   editSweepMax($("sweep-max").value);
   const note = $("preset-note");
   note.replaceChildren("Imported case.");
-  if (imported.kept.length) {
+  const kept = JSON.parse(calc.keptSections(kase));
+  if (kept.length) {
     note.append(" Kept and used, with no input on this page:");
-    for (const line of imported.kept) note.append(document.createElement("br"), line);
+    for (const line of kept) note.append(document.createElement("br"), line);
   }
   schedule();
 }
@@ -718,10 +721,10 @@ if (embed) {
 
 init().then(() => {
   calc = new Calculator();
-  inputs = calc.inputs();
-  models = calc.models();
-  presets = calc.presets();
-  axes = calc.sweepAxes();
+  inputs = JSON.parse(calc.inputs());
+  models = JSON.parse(calc.models());
+  presets = JSON.parse(calc.presets());
+  axes = JSON.parse(calc.sweepAxes());
   buildForm();
   wireSelects();
   wireExports();

@@ -16,7 +16,7 @@ onmessage = async ({ data }) => {
     postMessage({ id, kind: "map", solution, ms: performance.now() - t0 });
     const n = worker.points();
     for (let i = 0; i < n; i++) {
-      const p = worker.curvePoint(i);
+      const p = JSON.parse(worker.curvePoint(i));
       postMessage({ id, kind: "point", i, n, x: p.x, value: p.value, converged: p.converged });
     }
     postMessage({ id, kind: "done", n });

@@ -67,19 +67,8 @@ pub fn normalise_case(case_json: &str) -> Result<String, JsValue> {
 /// Saturation curves of every model (linear theory, every law, FASTSIM)
 /// for a case, along the sweep `{"direction": "longitudinal" | "lateral" |
 /// "spin" | "combined", "from", "to", "points"}` (JSON text, SI units), as
-/// JSON text `{direction, x, series: [{name, label, values}]}`; values are
-/// F/(mu N) as in `railcontact sweep`.
-///
-/// @throws {RailcontactError} on bad input.
-#[wasm_bindgen(js_name = sweepCurves)]
-pub fn sweep_curves(case_json: &str, sweep_json: &str) -> Result<String, JsValue> {
-    let (_, p) = problem(case_json)?;
-    let spec = sweep_spec(sweep_json)?;
-    let c = curves(&p, &spec, &mut FastsimSolver::new()).map_err(|e| js_error(&e))?;
-    serde_json::to_string(&c).map_err(super::other_error)
-}
-
-/// As `sweepCurves`, as the CSV text of `railcontact sweep`.
+/// the CSV text of `railcontact sweep`: one column per model, values
+/// F/(mu N).
 ///
 /// @throws {RailcontactError} on bad input.
 #[wasm_bindgen(js_name = sweepCsv)]
@@ -150,11 +139,4 @@ pub fn element_map_svg(case_json: &str, model: &str) -> Result<String, JsValue> 
         root.present().map_err(super::other_error)?;
     }
     Ok(svg)
-}
-
-/// Every input quantity of the case with its field path, range, default
-/// and unit, as JSON text (the core's table of limits).
-#[wasm_bindgen(js_name = limits)]
-pub fn limits_json() -> String {
-    serde_json::to_string(crate::limits::ALL).unwrap_or_else(|_| "[]".into())
 }

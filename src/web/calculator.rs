@@ -1,12 +1,17 @@
-//! The page's calculator. The page keeps its case as the CLI's JSON (SI,
-//! normalised by the core); every input edit goes through
-//! [`Calculator::set_input`] (the one parser of number boxes, sliders and
-//! URL keys); each valid change calls [`Calculator::update`] once, then
-//! the drawing methods paint what it computed and [`Calculator::view`]
-//! gives every number already formatted. The page computes nothing.
+//! The page's calculator. The page keeps its case as the CLI's JSON text
+//! (SI, normalised by the core) and never looks inside it; every input
+//! edit goes through [`Calculator::set_input`] (the one parser of number
+//! boxes, sliders and URL keys); each valid change calls
+//! [`Calculator::update`] once, then the drawing methods paint what it
+//! computed and [`Calculator::view`] gives every number already
+//! formatted. The page computes nothing.
+//!
+//! Everything crosses as JSON text (the page `JSON.parse`s the lists and
+//! the view): one serialiser for the CLI, the JS API and the page keeps
+//! the module small.
 
-use super::{canvas_area, from_js, js_error, other_error, palette, to_js};
-use crate::case::{parse_case, ExactReport, Problem, Report};
+use super::{canvas_area, js_error, json, other_error, palette};
+use crate::case::{parse_case, report_json, Case, ExactReport, Problem, Report};
 use crate::error::InputError;
 use crate::fastsim::FastsimSolver;
 use crate::map::ElementMap;
@@ -20,8 +25,7 @@ use crate::plot::ChartFrame;
 use crate::sweep::{curve_value, curves, Curves, SweepDirection, SweepSpec};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use serde::Serialize;
-use serde_json::Value;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -91,12 +95,19 @@ impl Default for Calculator {
     }
 }
 
-fn case_of(case: &JsValue) -> Result<Value, JsValue> {
-    from_js(case, "case")
+fn case_of(case: &str) -> Result<Case, JsValue> {
+    parse_case(case).map_err(err)
 }
 
 fn err(e: InputError) -> JsValue {
     js_error(&e)
+}
+
+/// The exact theory's result and map, as the worker hands them over.
+#[derive(Deserialize)]
+struct ExactSolution {
+    result: ExactReport,
+    map: ElementMap,
 }
 
 fn colour_of(key: &str) -> String {
@@ -128,12 +139,12 @@ impl Calculator {
 
     /// The inputs: `[{key, field, group, when, label, unit, slider_min,
     /// slider_max, slider_step, log, allowed, nullable, integer}]`.
-    pub fn inputs(&self) -> Result<JsValue, JsValue> {
-        to_js(&page::inputs())
+    pub fn inputs(&self) -> String {
+        json(&page::inputs())
     }
 
     /// The models in display order: `[{key, label, source, colour}]`.
-    pub fn models(&self) -> Result<JsValue, JsValue> {
+    pub fn models(&self) -> String {
         let list: Vec<ModelEntry> = MODELS
             .iter()
             .map(|m| ModelEntry {
@@ -143,27 +154,27 @@ impl Calculator {
                 colour: colour_of(m.key),
             })
             .collect();
-        to_js(&list)
+        json(&list)
     }
 
     /// The presets: `[{name, note, sweep}]`.
-    pub fn presets(&self) -> Result<JsValue, JsValue> {
+    pub fn presets(&self) -> String {
         let list: Vec<&page::Preset> = page::PRESETS.iter().map(|(p, _)| p).collect();
-        to_js(&list)
+        json(&list)
     }
 
-    /// Preset `i`'s case (normalised).
+    /// Preset `i`'s case (normalised JSON text).
     #[wasm_bindgen(js_name = presetCase)]
-    pub fn preset_case(&self, i: usize) -> Result<JsValue, JsValue> {
+    pub fn preset_case(&self, i: usize) -> Result<String, JsValue> {
         let c = page::preset_case(i).ok_or_else(|| other_error("no such preset"))?;
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
     /// The sweep axes: `[{direction, unit, label, default_max, max}]`.
     #[wasm_bindgen(js_name = sweepAxes)]
-    pub fn sweep_axes(&self) -> Result<JsValue, JsValue> {
+    pub fn sweep_axes(&self) -> String {
         let list: Vec<&page::SweepAxis> = page::SWEEP_AXES.iter().map(|(a, _)| a).collect();
-        to_js(&list)
+        json(&list)
     }
 
     /// Points of the exact theory's curve.
@@ -177,8 +188,8 @@ impl Calculator {
     /// The text of `field`'s input for `case` (display units), or
     /// undefined when the case does not give that field.
     #[wasm_bindgen(js_name = displayText)]
-    pub fn display_text(&self, case: JsValue, field: &str) -> Result<Option<String>, JsValue> {
-        Ok(page::display_text(&case_of(&case)?, field))
+    pub fn display_text(&self, case: &str, field: &str) -> Result<Option<String>, JsValue> {
+        Ok(page::display_text(&case_of(case)?, field))
     }
 
     /// `case` with `field` set from the input text (display units).
@@ -186,10 +197,10 @@ impl Calculator {
     /// Throws a `RailcontactError` naming the field on text that is not a
     /// number or out of range; the case passed in is not changed.
     #[wasm_bindgen(js_name = setInput)]
-    pub fn set_input(&self, case: JsValue, field: &str, text: &str) -> Result<JsValue, JsValue> {
-        let mut c = case_of(&case)?;
+    pub fn set_input(&self, case: &str, field: &str, text: &str) -> Result<String, JsValue> {
+        let mut c = case_of(case)?;
         page::set_input(&mut c, field, text).map_err(err)?;
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
     /// The input text of a slider position (display units; log10 for a
@@ -208,93 +219,96 @@ impl Calculator {
     /// `case` with a choice set (`kalker.method`, `fastsim.bound`,
     /// `fastsim.flexibility`, `exact.scheme`).
     #[wasm_bindgen(js_name = setChoice)]
-    pub fn set_choice(&self, case: JsValue, field: &str, value: &str) -> Result<JsValue, JsValue> {
-        let mut c = case_of(&case)?;
+    pub fn set_choice(&self, case: &str, field: &str, value: &str) -> Result<String, JsValue> {
+        let mut c = case_of(case)?;
         page::set_choice(&mut c, field, value).map_err(err)?;
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
     /// A choice's value in `case`.
-    pub fn choice(&self, case: JsValue, field: &str) -> Result<Option<String>, JsValue> {
-        Ok(page::choice(&case_of(&case)?, field))
+    pub fn choice(&self, case: &str, field: &str) -> Result<Option<String>, JsValue> {
+        Ok(page::choice(&case_of(case)?, field))
     }
 
     /// How the case gives its contact.
     #[wasm_bindgen(js_name = contactMode)]
-    pub fn contact_mode(&self, case: JsValue) -> Result<Option<String>, JsValue> {
-        Ok(page::contact_mode(&case_of(&case)?))
+    pub fn contact_mode(&self, case: &str) -> Result<String, JsValue> {
+        Ok(page::contact_mode(&case_of(case)?).into())
     }
 
     /// `case` with the contact given another way (keeping the ellipse
     /// where it can).
     #[wasm_bindgen(js_name = setContactMode)]
-    pub fn set_contact_mode(&self, case: JsValue, mode: &str) -> Result<JsValue, JsValue> {
-        let mut c = case_of(&case)?;
+    pub fn set_contact_mode(&self, case: &str, mode: &str) -> Result<String, JsValue> {
+        let mut c = case_of(case)?;
         page::set_contact_mode(&mut c, mode).map_err(err)?;
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
     /// `youngs` or `shear`.
     #[wasm_bindgen(js_name = modulusKind)]
-    pub fn modulus_kind(&self, case: JsValue) -> Result<String, JsValue> {
-        Ok(page::modulus_kind(&case_of(&case)?).into())
+    pub fn modulus_kind(&self, case: &str) -> Result<String, JsValue> {
+        Ok(page::modulus_kind(&case_of(case)?).into())
     }
 
     /// `case` with the modulus given as `youngs` or `shear`.
     #[wasm_bindgen(js_name = setModulusKind)]
-    pub fn set_modulus_kind(&self, case: JsValue, kind: &str) -> Result<JsValue, JsValue> {
-        let mut c = case_of(&case)?;
+    pub fn set_modulus_kind(&self, case: &str, kind: &str) -> Result<String, JsValue> {
+        let mut c = case_of(case)?;
         page::set_modulus_kind(&mut c, kind).map_err(err)?;
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
     /// `case` with the exact theory switched on (its section with the
     /// defaults) or off.
     #[wasm_bindgen(js_name = setExact)]
-    pub fn set_exact(&self, case: JsValue, on: bool) -> Result<JsValue, JsValue> {
-        let mut c = case_of(&case)?;
+    pub fn set_exact(&self, case: &str, on: bool) -> Result<String, JsValue> {
+        let mut c = case_of(case)?;
         page::set_exact(&mut c, on);
-        to_js(&c)
+        Ok(page::case_text(&c))
     }
 
-    /// Reads a case file (JSON text) exactly as `railcontact eval` does:
-    /// `{case, kept}` with the normalised case and the lines on what it
-    /// holds that the page has no input for (kept and used).
+    /// Reads a case file (JSON text) exactly as `railcontact eval` does
+    /// and returns it normalised (every default filled in); see
+    /// `keptSections` for what it holds that the page has no input for.
     ///
     /// Throws a `RailcontactError` for a file the CLI rejects.
     #[wasm_bindgen(js_name = importCase)]
-    pub fn import_case(&self, text: &str) -> Result<JsValue, JsValue> {
-        let parsed = parse_case(text).map_err(err)?;
-        parsed.resolve().map_err(err)?;
-        let case = serde_json::to_value(&parsed).map_err(other_error)?;
-        #[derive(Serialize)]
-        struct Imported {
-            case: Value,
-            kept: Vec<String>,
-        }
-        let kept = page::kept_sections(&case);
-        to_js(&Imported { case, kept })
+    pub fn import_case(&self, text: &str) -> Result<String, JsValue> {
+        Ok(page::case_text(&page::read_case(text).map_err(err)?))
     }
 
     /// The case as the JSON text the page exports (normalised; `railcontact
     /// eval` gives the same report for it).
+    ///
+    /// Throws a `RailcontactError` for a case the CLI would reject.
     #[wasm_bindgen(js_name = exportCase)]
-    pub fn export_case(&self, case: JsValue) -> Result<String, JsValue> {
-        let c = page::normalise(&case_of(&case)?).map_err(err)?;
-        serde_json::to_string_pretty(&c).map_err(other_error)
+    pub fn export_case(&self, case: &str) -> Result<String, JsValue> {
+        Ok(page::case_text(&page::read_case(case).map_err(err)?))
     }
 
-    /// What `case` holds that the page has no input for.
+    /// What `case` holds that the page has no input for (kept and used):
+    /// a JSON array of lines.
     #[wasm_bindgen(js_name = keptSections)]
-    pub fn kept_sections(&self, case: JsValue) -> Result<JsValue, JsValue> {
-        to_js(&page::kept_sections(&case_of(&case)?))
+    pub fn kept_sections(&self, case: &str) -> Result<String, JsValue> {
+        Ok(json(&page::kept_sections(&case_of(case)?)))
     }
 
     /// The sweep of the curves panel (`direction`, the upper end as typed
-    /// in display units), as the core's sweep spec in SI.
+    /// in display units), as the core's sweep spec in SI (JSON text).
     #[wasm_bindgen(js_name = sweepSpec)]
-    pub fn sweep_spec(&self, direction: &str, max: &str) -> Result<JsValue, JsValue> {
-        to_js(&page::sweep_spec(direction, max, page::CURVE_POINTS).map_err(err)?)
+    pub fn sweep_spec(&self, direction: &str, max: &str) -> Result<String, JsValue> {
+        Ok(json(
+            &page::sweep_spec(direction, max, page::CURVE_POINTS).map_err(err)?,
+        ))
+    }
+
+    /// As `sweepSpec`, with the exact theory's number of points.
+    #[wasm_bindgen(js_name = exactSweepSpec)]
+    pub fn exact_sweep_spec(&self, direction: &str, max: &str) -> Result<String, JsValue> {
+        Ok(json(
+            &page::sweep_spec(direction, max, page::EXACT_CURVE_POINTS).map_err(err)?,
+        ))
     }
 
     // ---- computing ----
@@ -302,16 +316,14 @@ impl Calculator {
     /// Validates `case` once and computes the report, the saturation
     /// curves of `sweep` and the FASTSIM map; returns the report. On error
     /// nothing is kept: the last good result stays drawable.
-    pub fn update(&mut self, case: JsValue, sweep: JsValue) -> Result<JsValue, JsValue> {
-        let c = case_of(&case)?;
-        let spec: SweepSpec = serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
+    pub fn update(&mut self, case: &str, sweep: &str) -> Result<String, JsValue> {
+        let spec: SweepSpec = serde_json::from_str(sweep).map_err(|e| {
             err(InputError::Invalid {
                 field: "sweep".into(),
                 message: e.to_string().into(),
             })
         })?;
-        let text = serde_json::to_string(&c).map_err(other_error)?;
-        let mut parsed = parse_case(&text).map_err(err)?;
+        let mut parsed = case_of(case)?;
         // The exact theory is the worker's job: its section is validated
         // here but not solved (that would block the page for seconds).
         if let Some(o) = parsed.exact.take() {
@@ -320,11 +332,13 @@ impl Calculator {
         let problem = parsed.resolve().map_err(err)?;
         let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
         let report = problem.evaluate_with(&mut self.map_solver).map_err(err)?;
-        let direction = serde_json::to_value(spec.direction)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        let (axis, factor) = page::sweep_axis(&direction).ok_or_else(|| other_error("axis"))?;
+        let direction = match spec.direction {
+            SweepDirection::Longitudinal => "longitudinal",
+            SweepDirection::Lateral => "lateral",
+            SweepDirection::Spin => "spin",
+            SweepDirection::Combined => "combined",
+        };
+        let (axis, factor) = page::sweep_axis(direction).ok_or_else(|| other_error("axis"))?;
         let x = match spec.direction {
             SweepDirection::Longitudinal => problem.creepage().longitudinal,
             SweepDirection::Lateral => problem.creepage().lateral,
@@ -348,7 +362,7 @@ impl Calculator {
         for (name, l) in &report.laws {
             operating.push((name.clone(), x, at(l.fx, l.fy)));
         }
-        let js = to_js(&report)?;
+        let js = report_json(&report);
         self.state = Some(State {
             problem,
             report,
@@ -370,9 +384,9 @@ impl Calculator {
     /// Every number of the last update, formatted: `{cells: [[id, text]],
     /// kalker: [row], forces: [row], equations: [[equation, source]]}`,
     /// with the exact theory's row once its result arrived.
-    pub fn view(&self) -> Result<JsValue, JsValue> {
+    pub fn view(&self) -> Result<String, JsValue> {
         let s = self.state()?;
-        to_js(&page::view(&s.report, self.exact_result.as_ref()))
+        Ok(json(&page::view(&s.report, self.exact_result.as_ref())))
     }
 
     // ---- drawing ----
@@ -452,13 +466,18 @@ impl Calculator {
     /// The crosshair and read-out at the backing pixel (px, py) of the
     /// curves canvas, or null outside the plot area.
     #[wasm_bindgen(js_name = curvesHover)]
-    pub fn curves_hover(&self, px: f64, py: f64, hidden: Vec<String>) -> Result<JsValue, JsValue> {
+    pub fn curves_hover(
+        &self,
+        px: f64,
+        py: f64,
+        hidden: Vec<String>,
+    ) -> Result<Option<String>, JsValue> {
         let s = self.state()?;
         let Some(f) = self.curves_frame else {
-            return Ok(JsValue::NULL);
+            return Ok(None);
         };
         let Some((x, y)) = f.data_at(px, py) else {
-            return Ok(JsValue::NULL);
+            return Ok(None);
         };
         let t = x * s.factor;
         let c = &s.curves;
@@ -497,7 +516,7 @@ impl Calculator {
             page::fmt(y, 3),
             parts.join(" · ")
         );
-        to_js(&CurvesHover {
+        Ok(Some(json(&CurvesHover {
             px,
             py,
             left: f.left as f64,
@@ -506,7 +525,7 @@ impl Calculator {
             bottom: f.bottom as f64,
             dots,
             text,
-        })
+        })))
     }
 
     /// Draws the FASTSIM map.
@@ -593,20 +612,17 @@ impl Calculator {
         self.exact_frame = None;
     }
 
-    /// Takes the `{result, map}` a worker's `ExactWorker.solveMap`
-    /// returned.
+    /// Takes the `{result, map}` JSON text a worker's
+    /// `ExactWorker.solveMap` returned.
     #[wasm_bindgen(js_name = setExactSolution)]
-    pub fn set_exact_solution(&mut self, solution: JsValue) -> Result<(), JsValue> {
-        let v = from_js(&solution, "exact")?;
-        let bad = |what: &str| other_error(format!("exact solution: malformed {what}"));
-        let map: ElementMap = serde_json::from_value(v["map"].clone()).map_err(|_| bad("map"))?;
-        let result: ExactReport =
-            serde_json::from_value(v["result"].clone()).map_err(|_| bad("result"))?;
-        if !map.is_consistent() {
-            return Err(bad("map"));
+    pub fn set_exact_solution(&mut self, solution: &str) -> Result<(), JsValue> {
+        let bad = || other_error("exact solution: malformed");
+        let s: ExactSolution = serde_json::from_str(solution).map_err(|_| bad())?;
+        if !s.map.is_consistent() {
+            return Err(bad());
         }
-        self.exact_map = Some(map);
-        self.exact_result = Some(result);
+        self.exact_map = Some(s.map);
+        self.exact_result = Some(s.result);
         Ok(())
     }
 

@@ -4,7 +4,7 @@
 //! worker reports progress and the page cancels (by ending the worker)
 //! between points.
 
-use super::{from_js, js_error, other_error, to_js};
+use super::{js_error, json, other_error};
 use crate::case::{parse_case, ExactReport, Problem};
 use crate::error::InputError;
 use crate::exact::{ExactOptions, ExactSolver};
@@ -61,12 +61,11 @@ impl ExactWorker {
     /// Validates the case (the CLI's schema; its `exact` section, or the
     /// defaults) and the sweep `{direction, from, to, points}` once, for
     /// the calls that follow.
-    pub fn start(&mut self, case: JsValue, sweep: JsValue) -> Result<(), JsValue> {
-        let text = serde_json::to_string(&from_js(&case, "case")?).map_err(other_error)?;
-        let problem = parse_case(&text)
+    pub fn start(&mut self, case: &str, sweep: &str) -> Result<(), JsValue> {
+        let problem = parse_case(case)
             .and_then(|c| c.resolve())
             .map_err(|e| js_error(&e))?;
-        let spec: SweepSpec = serde_json::from_value(from_js(&sweep, "sweep")?).map_err(|e| {
+        let spec: SweepSpec = serde_json::from_str(sweep).map_err(|e| {
             js_error(&InputError::Invalid {
                 field: "sweep".into(),
                 message: e.to_string().into(),
@@ -90,19 +89,19 @@ impl ExactWorker {
             .ok_or_else(|| other_error("exact worker: start a job first"))
     }
 
-    /// Solves the case's own creepage and returns `{result, map}`: the
-    /// report's `exact` section and the element map (hand both to
+    /// Solves the case's own creepage and returns `{result, map}` as JSON
+    /// text: the report's `exact` section and the element map (hand it to
     /// `Calculator.setExactSolution`).
     #[wasm_bindgen(js_name = solveMap)]
-    pub fn solve_map(&mut self) -> Result<JsValue, JsValue> {
+    pub fn solve_map(&mut self) -> Result<String, JsValue> {
         let job = self.job.as_ref().ok_or_else(|| other_error("no job"))?;
         let (contact, creepage) = (job.problem.contact(), job.problem.creepage());
         let r = self.solver.solve_valid(contact, creepage, &job.options);
         let result = ExactReport::new(&r, job.options, contact.mu_n());
-        to_js(&Solution {
+        Ok(json(&Solution {
             result,
             map: self.solver.map(),
-        })
+        }))
     }
 
     /// Number of points of the job's curve.
@@ -111,20 +110,20 @@ impl ExactWorker {
     }
 
     /// Point `i` of the job's saturation curve: `{x, value, converged}`
-    /// with x in the sweep's SI unit and value F/(mu N) as the other
-    /// curves.
+    /// (JSON text) with x in the sweep's SI unit and value F/(mu N) as the
+    /// other curves.
     #[wasm_bindgen(js_name = curvePoint)]
-    pub fn curve_point(&mut self, i: usize) -> Result<JsValue, JsValue> {
+    pub fn curve_point(&mut self, i: usize) -> Result<String, JsValue> {
         let job = self.job.as_ref().ok_or_else(|| other_error("no job"))?;
         let t = job.x[i.min(job.x.len() - 1)];
         let c = creepage_at(job.spec.direction, job.problem.creepage(), t);
         let contact = job.problem.contact();
         let r = self.solver.solve_valid(contact, &c, &job.options);
         let value = curve_value(job.spec.direction, r.fx, r.fy, t, contact.mu_n());
-        to_js(&CurvePoint {
+        Ok(json(&CurvePoint {
             x: t,
             value,
             converged: r.converged,
-        })
+        }))
     }
 }

@@ -78,31 +78,10 @@ pub fn other_error(message: impl std::fmt::Display) -> JsValue {
     })
 }
 
-/// A plain JS value (objects, arrays, numbers) of a serialisable value.
-pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(other_error)
-}
-
-/// A JS value as `serde_json::Value` (through JSON text, so that one
-/// parser, with field paths, serves the CLI and the page).
-pub fn from_js(value: &JsValue, what: &str) -> Result<serde_json::Value, JsValue> {
-    let text = js_sys::JSON::stringify(value)
-        .ok()
-        .and_then(|s| s.as_string())
-        .ok_or_else(|| {
-            js_error(&InputError::Invalid {
-                field: what.to_string().into(),
-                message: "not a JSON value".into(),
-            })
-        })?;
-    serde_json::from_str(&text).map_err(|e| {
-        js_error(&InputError::Invalid {
-            field: what.to_string().into(),
-            message: e.to_string().into(),
-        })
-    })
+/// A value as JSON text (pretty, the one serialiser of the CLI's reports,
+/// so that the module holds one copy of each type's serialisation).
+pub fn json<T: Serialize + ?Sized>(value: &T) -> String {
+    serde_json::to_string_pretty(value).unwrap_or_default()
 }
 
 fn palette(dark: bool, dpr: f64) -> Palette {

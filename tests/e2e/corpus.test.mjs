@@ -123,8 +123,7 @@ function expectedForces(report) {
 async function moduleModels(page) {
   return page.evaluate(async () => {
     const m = await import("./pkg/railcontact.js");
-    await m.default();
-    return new m.Calculator().models();
+    return JSON.parse(new m.Calculator().models());
   });
 }
 
@@ -134,7 +133,6 @@ test("every corpus case: the JS API's evaluate is the text of railcontact eval",
   const { page, context } = await openExample();
   const out = await page.evaluate(async (texts) => {
     const m = await import("./pkg/railcontact.js");
-    await m.default();
     return texts.map((t) => m.evaluate(t));
   }, texts);
   await context.close();
@@ -225,12 +223,7 @@ const BAD = {
 
 // Pairs where the faces are known to disagree (reported, not yet fixed in
 // the core): key=text -> why. Each still runs, as a "todo" test.
-const KNOWN = {
-  "grid=2.5": "the CLI's serde rejects 2.5 for a usize (\"invalid type: floating point `2.5`, expected usize\") before the range check; the page says the range",
-  "exactn=2.5": "as grid=2.5, for exact.n",
-  // Also reported there: BAD keys missing from calc.inputs() (ca, cb: the
-  // page's contract names curvature inputs; the core gives them no display).
-};
+const KNOWN = {};
 
 function setPath(obj, dotted, value) {
   const keys = dotted.split(".");
@@ -269,10 +262,10 @@ const errorCases = Object.entries(BAD).flatMap(([key, texts]) => texts.map((text
 
 test("an out-of-range value: the page's message and the CLI's error name the same field and range", async () => {
   const { page, context } = await openPage(browser, srv.url, { acceptDownloads: true });
+  await page.waitForFunction(() => document.body.dataset.ready === "true");
   const inputs = await page.evaluate(async () => {
     const m = await import("./pkg/railcontact.js");
-    await m.default();
-    return new m.Calculator().inputs();
+    return JSON.parse(new m.Calculator().inputs());
   });
   const byKey = Object.fromEntries(inputs.map((i) => [i.key, i]));
   const missing = Object.keys(BAD).filter((k) => !byKey[k]);
@@ -292,8 +285,7 @@ test("an out-of-range value: the page's message and the CLI's error name the sam
     // The text of the last good value, to put back after the check.
     const good = await page.evaluate(async (field) => {
       const m = await import("./pkg/railcontact.js");
-      await m.default();
-      return new m.Calculator().displayText(window.railcontactState.case, field) ?? "";
+        return new m.Calculator().displayText(JSON.stringify(window.railcontactState.case), field) ?? "";
     }, input.field);
     const c = structuredClone(BASE[base]);
     const value = si(text, input.unit);
@@ -318,7 +310,7 @@ test("an out-of-range value: the page's message and the CLI's error name the sam
 });
 
 // Known disagreements, reported as todo (they run, and say when fixed).
-test("known disagreements between the faces (todo until the core fixes them)", { todo: "see KNOWN in corpus.test.mjs" }, () => {
+test("no known disagreement between the faces is left (every KNOWN pair agrees, every BAD key is an input)", () => {
   const open = knownOutcome.filter((k) => !k.agree);
   for (const k of open) console.log(`# disagreement ${k.id}: page ${JSON.stringify(k.shown)} vs CLI ${JSON.stringify(k.said)}`);
   assert.deepEqual(open, []);
@@ -372,7 +364,6 @@ test("dist/example.html prints the CLI's number, and the README shows exactly it
   const dts = await readFile(path.join(ROOT, "dist/pkg/railcontact.d.ts"), "utf8");
   assert.match(dts, /export function evaluate\(case_json: string\): string;/);
   assert.match(dts, /export function sweepCsv\(case_json: string, sweep_json: string\): string;/);
-  assert.match(dts, /export function sweepCurves\(case_json: string, sweep_json: string\): string;/);
   assert.match(dts, /export function elementMapCsv\(case_json: string, model: string\): string;/);
   assert.match(dts, /export function elementMap\(case_json: string, model: string\): string;/);
   assert.match(dts, /export function elementMapSvg\(case_json: string, model: string\): string;/);
@@ -388,7 +379,6 @@ test("the JS API: evaluate, sweepCsv and elementMapCsv are the CLI's text; bad i
   const sweep = JSON.stringify({ direction: "lateral", from: 0, to: 0.008, points: 41 });
   const out = await page.evaluate(async ({ caseText, exactCase, bad, sweep }) => {
     const m = await import("./pkg/railcontact.js");
-    await m.default();
     const thrown = (f) => { try { f(); return null; } catch (e) { return { isError: e instanceof Error, field: e.field, value: e.value, allowed: e.allowed, message: e.message }; } };
     return {
       report: m.evaluate(caseText),
