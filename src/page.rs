@@ -273,29 +273,42 @@ fn decade(factor: f64) -> i32 {
 
 /// Splits a decimal number's text into mantissa text and exponent, or None
 /// when it is not a plain decimal number (hex, `inf`, `NaN`, words).
-fn split_decimal(text: &str) -> Option<(&str, i32)> {
+fn split_decimal(text: &str) -> Option<(String, i32)> {
     let (mantissa, exponent) = match text.find(['e', 'E']) {
         Some(i) => (&text[..i], text[i + 1..].parse::<i32>().ok()?),
         None => (text, 0),
     };
-    let digits = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
-    let mut seen_digit = false;
-    let mut seen_point = false;
-    for ch in digits.chars() {
-        match ch {
-            '0'..='9' => seen_digit = true,
-            '.' if !seen_point => seen_point = true,
-            _ => return None,
-        }
+    let (sign, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => ("-", rest),
+        None => ("", mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (int, frac) = digits.split_once('.').unwrap_or((digits, ""));
+    let plain = |s: &str| s.bytes().all(|c| c.is_ascii_digit());
+    if !(plain(int) && plain(frac)) || (int.is_empty() && frac.is_empty()) {
+        return None;
     }
-    seen_digit.then_some((mantissa, exponent))
+    // In JSON's number syntax (no leading zeros, digits on both sides of
+    // the point), for the one float parser of the module.
+    let int = int.trim_start_matches('0');
+    let int = if int.is_empty() { "0" } else { int };
+    let frac = if frac.is_empty() { "0" } else { frac };
+    Some((format!("{sign}{int}.{frac}"), exponent))
+}
+
+/// A decimal number's text as the nearest f64, by the same parser that
+/// reads the case files (serde_json, correctly rounded), so that the
+/// module carries one float parser.
+pub fn parse_f64(text: &str) -> Option<f64> {
+    serde_json::from_str::<f64>(text)
+        .ok()
+        .filter(|v| v.is_finite())
 }
 
 /// A decimal text times 10^shift, parsed exactly once (so "1.5" mm is the
 /// double nearest 0.0015 m, not 1.5 times the double nearest 0.001).
 fn parse_shifted(text: &str, shift: i32) -> Option<f64> {
     let (m, e) = split_decimal(text)?;
-    let v: f64 = format!("{m}e{}", e.checked_add(shift)?).parse().ok()?;
+    let v = parse_f64(&format!("{m}e{}", e.checked_add(shift)?))?;
     v.is_finite().then_some(v)
 }
 
@@ -305,7 +318,7 @@ fn shifted_text(v: f64, shift: i32) -> String {
     let s = format!("{v:e}");
     let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
     let e: i32 = e.parse().unwrap_or(0);
-    let shown: f64 = format!("{m}e{}", e - shift).parse().unwrap_or(v);
+    let shown = parse_f64(&format!("{m}e{}", e - shift)).unwrap_or(v);
     format!("{shown}")
 }
 
@@ -447,7 +460,7 @@ pub fn slider_text(field: &str, position: f64) -> Option<String> {
         let decimals = (-d.step.log10_libm()).ceil().max(0.0) as usize;
         format!("{v:.decimals$}")
     };
-    let back: f64 = text.parse().ok()?;
+    let back = parse_f64(&text)?;
     Some(format!("{}", back + 0.0))
 }
 
@@ -917,9 +930,7 @@ pub fn fmt(v: f64, digits: usize) -> String {
     if v.abs() < 1e-12 {
         return "0".into();
     }
-    let rounded: f64 = format!("{:.*e}", digits.saturating_sub(1), v)
-        .parse()
-        .unwrap_or(v);
+    let rounded = parse_f64(&format!("{:.*e}", digits.saturating_sub(1), v)).unwrap_or(v);
     let a = rounded.abs();
     if (1e-6..1e21).contains(&a) {
         format!("{rounded}")

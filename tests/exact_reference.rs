@@ -470,12 +470,12 @@ fn friction_power_matches_the_work_of_the_creep_forces() {
             };
             let r = s.solve(&circle(), &creep(xi, eta, phi), &o).unwrap();
             let work = -(r.fx * xi + r.fy * eta + r.mz * phi);
-            assert_eq!(work, r.creep_work_per_speed);
+            assert_eq!(work, r.friction_power_per_speed);
             println!(
                 "{scheme:?} n {n}: sum |p.s| dA {} work {work}",
-                r.friction_power_per_speed
+                r.slip_power_sum_per_speed
             );
-            sums.push(r.friction_power_per_speed);
+            sums.push(r.slip_power_sum_per_speed);
             works.push(work);
         }
         let short: Vec<f64> = sums.iter().zip(&works).map(|(s, w)| 1.0 - s / w).collect();
@@ -657,8 +657,8 @@ fn print_partial_slip() {
             r.fy,
             r.mz,
             r.slip_fraction,
+            r.slip_power_sum_per_speed,
             r.friction_power_per_speed,
-            r.creep_work_per_speed,
             r.iterations,
             t.elapsed().as_secs_f64()
         );
@@ -746,7 +746,7 @@ fn extreme_shapes_and_spin_converge_with_default_options() {
             let r = s.solve(&c, &creep(xi, eta, phi), &o).unwrap();
             assert!(r.converged, "b/a {ba} ({xi}, {eta}, {phi}): {r:?}");
             assert!(r.fx.hypot(r.fy) <= MU * N * (1.0 + 1e-12));
-            assert!(r.mz.is_finite() && r.friction_power_per_speed >= 0.0);
+            assert!(r.mz.is_finite() && r.slip_power_sum_per_speed >= 0.0);
         }
     }
 }

@@ -1,14 +1,14 @@
 //! The wasm API and the canvas drawing, in headless Chromium
 //! (`cargo test --target wasm32-unknown-unknown --test web`, `make
 //! wasm-test`): the documentation-page functions of `web::api` (JSON text
-//! in, the CLI's text out), the page's `Calculator`, the exact theory's
-//! `ExactWorker`, the structured errors, and two timing tests (printed,
-//! never asserted; small in a debug build, full size under `make bench`).
+//! in, the CLI's text out), the page's `Calculator` and the exact theory's
+//! `ExactWorker` (both JSON text in and out), the structured errors, and
+//! two timing tests (printed, never asserted; small in a debug build, full
+//! size under `make bench`).
 #![cfg(target_arch = "wasm32")]
 
 use railcontact::web::api::{
-    element_map_csv, element_map_json, element_map_svg, evaluate, limits_json, normalise_case,
-    sweep_csv, sweep_curves,
+    element_map_csv, element_map_json, element_map_svg, evaluate, normalise_case, sweep_csv,
 };
 use railcontact::web::{Calculator, ExactWorker};
 use serde_json::Value;
@@ -27,17 +27,8 @@ fn case_text(a: f64, xi: f64) -> String {
     )
 }
 
-/// The same case as a JS object (what the page's calculator takes).
-fn case(a: f64, xi: f64) -> JsValue {
-    js_sys::JSON::parse(&case_text(a, xi)).unwrap()
-}
-
 fn sweep_text(direction: &str, to: f64) -> String {
     format!(r#"{{"direction": "{direction}", "from": 0, "to": {to}, "points": 100}}"#)
-}
-
-fn sweep(direction: &str, to: f64) -> JsValue {
-    js_sys::JSON::parse(&sweep_text(direction, to)).unwrap()
 }
 
 fn json(text: &str) -> Value {
@@ -50,12 +41,8 @@ fn get(obj: &JsValue, path: &[&str]) -> JsValue {
     })
 }
 
-fn as_json(v: &JsValue) -> Value {
-    json(&js_sys::JSON::stringify(v).unwrap().as_string().unwrap())
-}
-
-/// Equal JSON values, every number compared as f64 (a JS number prints
-/// 82000000000 where serde_json prints 82000000000.0: the same double).
+/// Equal JSON values, every number compared as f64 (one double may be
+/// printed 82000000000 or 82000000000.0).
 fn same(a: &Value, b: &Value, at: &str) {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {
@@ -174,13 +161,15 @@ fn sweeps_and_maps_are_the_clis_text() {
     assert_eq!(lines.len(), 101, "header and 100 points");
     assert!(lines[0].starts_with("eta,linear,"), "{}", lines[0]);
     assert!(lines[0].ends_with(",fastsim"), "{}", lines[0]);
-    let curves = json(&sweep_curves(&text, &s).unwrap());
-    assert_eq!(curves["x"].as_array().unwrap().len(), 100);
-    let series = curves["series"].as_array().unwrap();
-    assert_eq!(series.len(), lines[0].split(',').count() - 1);
-    assert!(series
-        .iter()
-        .all(|c| c["values"].as_array().unwrap().len() == 100));
+    // Every point has a value of every model (the sweep's x and one
+    // column per series).
+    let columns = lines[0].split(',').count();
+    assert!(columns > 3, "{}", lines[0]);
+    assert!(lines.iter().all(|l| l.split(',').count() == columns));
+    // The page's curves are the same: the calculator's CSV of the sweep.
+    let mut calc = Calculator::new();
+    calc.update(&text, &s).unwrap();
+    assert_eq!(calc.curves_csv(vec![]).unwrap(), csv);
     let (field, ..) = error_parts(&sweep_csv(&text, &sweep_text("sideways", 0.01)).unwrap_err());
     assert!(field.starts_with("sweep"), "{field}");
     let (field, ..) = error_parts(
@@ -214,7 +203,7 @@ fn sweeps_and_maps_are_the_clis_text() {
 }
 
 #[wasm_bindgen_test]
-fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
+fn normalise_case_evaluates_to_the_same_report_and_the_inputs_name_their_limits() {
     let text = r#"{"normal_load": 1e5, "contact": {"radii": {"wheel_rolling": 0.46, "rail_transverse": 0.3}},
                    "creepage": {"lateral": 0.001}}"#;
     let normal = normalise_case(text).unwrap();
@@ -228,13 +217,10 @@ fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
     let bad = text.replace("1e5", "-1");
     let (field, value, ..) = error_parts(&normalise_case(&bad).unwrap_err());
     assert_eq!((field.as_str(), value), ("normal_load", Some(-1.0)));
-    let limits = json(&limits_json());
-    let fields: Vec<&str> = limits
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|l| l["field"].as_str())
-        .collect();
+    // The page's inputs name their case fields and the core's allowed
+    // range of each.
+    let inputs = json(&Calculator::new().inputs());
+    let inputs = inputs.as_array().unwrap();
     for f in [
         "normal_load",
         "friction",
@@ -242,7 +228,16 @@ fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
         "fastsim.nx",
         "exact.n",
     ] {
-        assert!(fields.contains(&f), "limits lists {f}");
+        let input = inputs
+            .iter()
+            .find(|i| i["field"] == f)
+            .unwrap_or_else(|| panic!("an input for {f}"));
+        let limit = railcontact::limits::limit(f).unwrap();
+        assert_eq!(
+            input["allowed"].as_str(),
+            Some(limit.allowed().as_str()),
+            "{f}"
+        );
     }
 }
 
@@ -251,7 +246,7 @@ fn normalise_case_evaluates_to_the_same_report_and_limits_list_every_field() {
 #[wasm_bindgen_test]
 fn calculator_lists_its_inputs_models_and_presets() {
     let calc = Calculator::new();
-    let inputs = as_json(&calc.inputs().unwrap());
+    let inputs = json(&calc.inputs());
     let keys: Vec<&str> = inputs
         .as_array()
         .unwrap()
@@ -269,36 +264,53 @@ fn calculator_lists_its_inputs_models_and_presets() {
         .unwrap()
         .iter()
         .all(|i| i["field"].is_string() && i["allowed"].is_string()));
-    let models = as_json(&calc.models().unwrap());
+    let models = json(&calc.models());
     assert!(models
         .as_array()
         .unwrap()
         .iter()
         .any(|m| m["key"] == "fastsim"));
-    let presets = as_json(&calc.presets().unwrap());
+    let presets = json(&calc.presets());
     let n = presets.as_array().unwrap().len();
     assert!(n >= 4, "{n} presets");
     for i in 0..n {
-        let c = calc.preset_case(i).unwrap();
-        let text = js_sys::JSON::stringify(&c).unwrap().as_string().unwrap();
+        let text = calc.preset_case(i).unwrap();
         assert!(evaluate(&text).is_ok(), "preset {i} evaluates");
     }
     assert!(calc.preset_case(n).is_err());
+    let axes = json(&calc.sweep_axes());
+    assert!(axes
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|a| a["direction"] == "longitudinal"));
+    // The sweep specs are the core's (SI), the exact theory's with its
+    // own number of points.
+    let spec = json(&calc.sweep_spec("longitudinal", "10").unwrap());
+    assert_eq!(spec["direction"], "longitudinal");
+    assert_eq!(spec["to"].as_f64(), Some(0.01), "10 ‰ in SI: {spec}");
+    assert_eq!(spec["points"].as_u64(), Some(100));
+    let (field, ..) = error_parts(&calc.sweep_spec("longitudinal", "abc").unwrap_err());
+    assert_eq!(field, "sweep.to");
+    let exact = json(&calc.exact_sweep_spec("longitudinal", "10").unwrap());
+    assert_eq!(exact["to"], spec["to"]);
+    assert_eq!(
+        exact["points"].as_u64(),
+        Some(calc.exact_curve_points() as u64)
+    );
 }
 
 #[wasm_bindgen_test]
 fn set_input_reads_display_units_and_names_the_field_on_bad_text() {
     let calc = Calculator::new();
     let c = calc.preset_case(0).unwrap();
-    let set = calc.set_input(c.clone(), "normal_load", "120.5").unwrap();
-    assert_eq!(get(&set, &["normal_load"]).as_f64(), Some(120_500.0));
+    let set = calc.set_input(&c, "normal_load", "120.5").unwrap();
+    assert_eq!(json(&set)["normal_load"].as_f64(), Some(120_500.0));
     assert_eq!(
-        calc.display_text(set.clone(), "normal_load")
-            .unwrap()
-            .as_deref(),
+        calc.display_text(&set, "normal_load").unwrap().as_deref(),
         Some("120.5")
     );
-    let e = calc.set_input(c.clone(), "normal_load", "-1").unwrap_err();
+    let e = calc.set_input(&c, "normal_load", "-1").unwrap_err();
     let (field, value, allowed, message) = error_parts(&e);
     assert_eq!(field, "normal_load");
     assert_eq!(value, Some(-1000.0));
@@ -309,34 +321,33 @@ fn set_input_reads_display_units_and_names_the_field_on_bad_text() {
     );
     let (field, ..) = error_parts(
         &calc
-            .set_input(c.clone(), "material.poisson_ratio", "abc")
+            .set_input(&c, "material.poisson_ratio", "abc")
             .unwrap_err(),
     );
     assert_eq!(field, "material.poisson_ratio");
     // The case passed in is not changed by a failed edit.
-    assert_eq!(get(&c, &["normal_load"]).as_f64(), Some(100_000.0));
+    assert_eq!(json(&c)["normal_load"].as_f64(), Some(100_000.0));
+    // Text that is not a case is refused, naming the case.
+    let (field, ..) = error_parts(&calc.set_input("{not json", "normal_load", "1").unwrap_err());
+    assert_eq!(field, "case");
 }
 
 #[wasm_bindgen_test]
 fn calculator_updates_draws_and_reads_out_under_the_pointer() {
     let mut calc = Calculator::new();
     let report = calc
-        .update(case(0.006, 2e-3), sweep("longitudinal", 0.01))
+        .update(&case_text(0.006, 2e-3), &sweep_text("longitudinal", 0.01))
         .unwrap();
-    let r = as_json(&report);
-    // The report is the CLI's for the same case.
-    same(
-        &r,
-        &json(&evaluate(&case_text(0.006, 2e-3)).unwrap()),
-        "report",
-    );
+    // The report is the CLI's text for the same case.
+    assert_eq!(report, evaluate(&case_text(0.006, 2e-3)).unwrap());
+    let r = json(&report);
     let slip = r["fastsim"]["slip_fraction"].as_f64().unwrap();
     assert!(
         slip > 0.0 && slip < 1.0,
         "partial slip at xi = 2e-3: {slip}"
     );
 
-    let view = as_json(&calc.view().unwrap());
+    let view = json(&calc.view().unwrap());
     let forces = view["forces"].as_array().unwrap();
     let fastsim = forces.iter().find(|row| row["key"] == "fastsim").unwrap();
     let shown: f64 = fastsim["cells"][0].as_str().unwrap().parse().unwrap();
@@ -368,14 +379,17 @@ fn calculator_updates_draws_and_reads_out_under_the_pointer() {
     // element, nothing far outside.
     let hover = calc
         .curves_hover(320.0, 180.0, vec!["tanh".into()])
-        .unwrap();
-    let text = get(&hover, &["text"]).as_string().unwrap();
+        .unwrap()
+        .expect("the middle of the plot");
+    let hover = json(&hover);
+    let text = hover["text"].as_str().unwrap();
     assert!(text.contains("ξ"), "{text}");
     assert!(
         !text.contains("tanh"),
         "hidden curves are not read out: {text}"
     );
-    assert!(calc.curves_hover(1.0, 1.0, vec![]).unwrap().is_null());
+    assert!(hover["dots"].as_array().is_some_and(|d| !d.is_empty()));
+    assert_eq!(calc.curves_hover(1.0, 1.0, vec![]).unwrap(), None);
     let centre = calc.map_hover("fastsim", 240.0, 180.0).unwrap().unwrap();
     assert!(centre.starts_with("element at"), "{centre}");
     assert_eq!(calc.map_hover("fastsim", 1.0, 1.0).unwrap(), None);
@@ -392,20 +406,24 @@ fn calculator_updates_draws_and_reads_out_under_the_pointer() {
 #[wasm_bindgen_test]
 fn calculator_keeps_the_last_good_result_after_bad_input() {
     let mut calc = Calculator::new();
-    calc.update(case(0.006, 1e-3), sweep("lateral", 0.01))
+    calc.update(&case_text(0.006, 1e-3), &sweep_text("lateral", 0.01))
         .unwrap();
     let before = calc.curves_csv(vec![]).unwrap();
-    let view = as_json(&calc.view().unwrap());
+    let view = calc.view().unwrap();
     let e = calc
-        .update(case(0.006, 5.0), sweep("lateral", 0.01))
+        .update(&case_text(0.006, 5.0), &sweep_text("lateral", 0.01))
         .unwrap_err();
     assert_eq!(error_parts(&e).0, "creepage.longitudinal");
     let e = calc
-        .update(case(0.006, 1e-3), sweep("lateral", 7.0))
+        .update(&case_text(0.006, 1e-3), &sweep_text("lateral", 7.0))
+        .unwrap_err();
+    assert!(error_parts(&e).0.starts_with("sweep"));
+    let e = calc
+        .update(&case_text(0.006, 1e-3), "{not json")
         .unwrap_err();
     assert!(error_parts(&e).0.starts_with("sweep"));
     assert_eq!(calc.curves_csv(vec![]).unwrap(), before);
-    assert_eq!(as_json(&calc.view().unwrap()), view);
+    assert_eq!(calc.view().unwrap(), view);
     let c = canvas(640, 360);
     calc.draw_curves(c.clone(), vec![], false, 1.0).unwrap();
     assert!(distinct_colours(&c) > 8, "the last good curves still draw");
@@ -420,13 +438,18 @@ fn import_and_export_keep_the_report_to_the_last_digit() {
         "fastsim": {"nx": 31, "ny": 17, "bound": "parabolic"},
         "laws": {"polach2005": {"k_a": 0.3, "k_s": 0.1, "a_ratio": 0.4, "b": 0.2}}}"#;
     let imported = calc.import_case(text).unwrap();
-    let kept = as_json(&get(&imported, &["kept"]));
+    assert!(
+        json(&imported)["material"]["poisson_ratio"].is_number(),
+        "normalised: {imported}"
+    );
+    let kept = json(&calc.kept_sections(&imported).unwrap());
     assert_eq!(
         kept.as_array().unwrap().len(),
         2,
         "Polach set and grid: {kept}"
     );
-    let exported = calc.export_case(get(&imported, &["case"])).unwrap();
+    assert_eq!(evaluate(&imported).unwrap(), evaluate(text).unwrap());
+    let exported = calc.export_case(&imported).unwrap();
     assert_eq!(evaluate(&exported).unwrap(), evaluate(text).unwrap());
     let e = calc
         .import_case(r#"{"normal_load": 1e5, "friction": 3, "contact": {"semi_axes": {"a": 0.006, "b": 0.006}}}"#)
@@ -444,39 +467,43 @@ fn exact_worker_hands_its_map_to_the_calculator() {
         "normal_load": 1e5, "friction": 0.3,
         "contact": {"semi_axes": {"a": 0.006, "b": 0.006}},
         "creepage": {"longitudinal": 2e-3}, "exact": {"n": 16}}"#;
-    let case = || js_sys::JSON::parse(text).unwrap();
+    let sweep = sweep_text("longitudinal", 0.01);
     let mut worker = ExactWorker::new();
     assert!(worker.solve_map().is_err(), "no job yet");
-    worker.start(case(), sweep("longitudinal", 0.01)).unwrap();
+    assert!(worker.points().is_err(), "no job yet");
+    worker.start(text, &sweep).unwrap();
     let out = worker.solve_map().unwrap();
-    assert_eq!(get(&out, &["result", "converged"]).as_bool(), Some(true));
-    let fx = get(&out, &["result", "fx"]).as_f64().unwrap();
+    let solution = json(&out);
+    assert_eq!(solution["result"]["converged"].as_bool(), Some(true));
+    let fx = solution["result"]["fx"].as_f64().unwrap();
     assert!(fx < 0.0 && fx > -0.3e5, "braking, within mu N: {fx}");
+    assert!(solution["map"].is_object());
     // The worker's result is the report's exact section.
     let report = json(&evaluate(text).unwrap());
-    same(&as_json(&get(&out, &["result"])), &report["exact"], "exact");
+    same(&solution["result"], &report["exact"], "exact");
     let points = worker.points().unwrap();
     assert_eq!(points, 100);
-    let first = worker.curve_point(0).unwrap();
-    assert_eq!(get(&first, &["value"]).as_f64(), Some(0.0));
-    let end = worker.curve_point(points - 1).unwrap();
-    assert!(get(&end, &["value"]).as_f64().unwrap() > 0.9);
-    assert_eq!(get(&end, &["x"]).as_f64(), Some(0.01));
+    let first = json(&worker.curve_point(0).unwrap());
+    assert_eq!(first["value"].as_f64(), Some(0.0));
+    let end = json(&worker.curve_point(points - 1).unwrap());
+    assert!(end["value"].as_f64().unwrap() > 0.9, "{end}");
+    assert_eq!(end["x"].as_f64(), Some(0.01));
+    assert!(end["converged"].is_boolean());
     let e = worker
-        .start(case(), sweep("longitudinal", 7.0))
+        .start(text, &sweep_text("longitudinal", 7.0))
         .unwrap_err();
     assert!(error_parts(&e).0.starts_with("sweep"));
 
     let mut calc = Calculator::new();
-    calc.update(case(), sweep("longitudinal", 0.01)).unwrap();
-    calc.set_exact_solution(out.clone()).unwrap();
+    calc.update(text, &sweep).unwrap();
+    calc.set_exact_solution(&out).unwrap();
     calc.push_exact_point(0.005, 0.8);
     let c = canvas(480, 360);
     calc.draw_exact_map(c.clone(), false, 1.0).unwrap();
     assert!(distinct_colours(&c) > 5);
     let centre = calc.map_hover("exact", 240.0, 180.0).unwrap().unwrap();
     assert!(centre.starts_with("element at"), "{centre}");
-    let view = as_json(&calc.view().unwrap());
+    let view = json(&calc.view().unwrap());
     assert!(view["forces"]
         .as_array()
         .unwrap()
@@ -484,10 +511,10 @@ fn exact_worker_hands_its_map_to_the_calculator() {
         .any(|row| row["key"] == "exact"));
     assert!(calc.exact_status(12.0).contains("iterations"));
     assert!(
-        calc.set_exact_solution(js_sys::Object::new().into())
-            .is_err(),
+        calc.set_exact_solution("{}").is_err(),
         "a malformed solution is refused"
     );
+    assert!(calc.set_exact_solution("{not json").is_err());
     calc.clear_exact();
     assert!(calc.map_csv("exact").is_err(), "cleared");
 }

@@ -262,9 +262,7 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
     // serde reads a struct from an array too (its fields in order); the
     // schema has no arrays, and an error about `material.shear_modulus`
     // would name a field the case does not write.
-    let value: serde_json::Value =
-        serde_json::from_str(json).map_err(|e| invalid("case".into(), e.to_string()))?;
-    if let Some(path) = first_array(&value, "") {
+    if let Some(path) = first_array(json) {
         return Err(invalid(
             path,
             "expected an object or a number, found an array".into(),
@@ -282,26 +280,57 @@ fn count_range_error(field: &str, message: &str) -> Option<InputError> {
     let number = ["invalid type: floating point `", "invalid value: integer `"]
         .iter()
         .find_map(|p| message.strip_prefix(p))?;
-    let value: f64 = number.split('`').next()?.parse().ok()?;
+    let value = crate::page::parse_f64(number.split('`').next()?)?;
     Some(limit.error(value))
 }
 
-/// The dotted path of the first array in a JSON value.
-fn first_array(v: &serde_json::Value, path: &str) -> Option<String> {
-    match v {
-        serde_json::Value::Array(_) => Some(if path.is_empty() {
-            "case".into()
-        } else {
-            path.into()
-        }),
-        serde_json::Value::Object(m) => m.iter().find_map(|(k, x)| {
-            let p = if path.is_empty() {
-                k.clone()
-            } else {
-                format!("{path}.{k}")
-            };
-            first_array(x, &p)
-        }),
-        _ => None,
+/// The dotted path of the first array in a JSON text already parsed as a
+/// case (so well formed): a scan that follows strings and the keys of the
+/// enclosing objects, without building the document.
+fn first_array(json: &str) -> Option<String> {
+    let mut keys: Vec<String> = Vec::new();
+    // The key just read, waiting for its value (`"key": ...`).
+    let mut key: Option<String> = None;
+    let mut bytes = json.char_indices();
+    while let Some((i, c)) = bytes.next() {
+        match c {
+            '"' => {
+                let start = i + 1;
+                let mut end = start;
+                let mut escaped = false;
+                for (j, d) in bytes.by_ref() {
+                    if escaped {
+                        escaped = false;
+                    } else if d == '\\' {
+                        escaped = true;
+                    } else if d == '"' {
+                        end = j;
+                        break;
+                    }
+                }
+                // A string followed by ':' is a key.
+                let rest = json[end + 1..].trim_start();
+                if rest.starts_with(':') {
+                    key = Some(json[start..end].to_string());
+                }
+            }
+            '{' => keys.push(key.take().unwrap_or_default()),
+            '}' => {
+                keys.pop();
+            }
+            '[' => {
+                let mut path: Vec<String> =
+                    keys.iter().filter(|k| !k.is_empty()).cloned().collect();
+                path.extend(key.take());
+                return Some(if path.is_empty() {
+                    "case".into()
+                } else {
+                    path.join(".")
+                });
+            }
+            ',' => key = None,
+            _ => {}
+        }
     }
+    None
 }

@@ -150,7 +150,7 @@
 //! - `slip_fraction`: slipping share of the area (equal elements: of the
 //!   active element count).
 //! - `friction_power_per_speed` W/V = sum |p . s| dA \[N\] (= J/m), and
-//!   `creep_work_per_speed` = -(Fx xi + Fy eta + Mz phi), its continuum
+//!   `friction_power_per_speed` (the work of the creep forces) = -(Fx xi + Fy eta + Mz phi), its continuum
 //!   equal (see "Measured accuracy").
 //! - the map ([`ExactSolver::map`]) per active element.
 //!
@@ -280,7 +280,7 @@
 //! it by 2.75, 0.68, 0.18 % at n = 20, 40, 80 with the second-order
 //! scheme (second order) and by 20.4, 10.8, 5.6 % with the first-order
 //! one (the traction drop from the last element to the trailing edge is
-//! not resolved). `creep_work_per_speed` is the better estimate of the
+//! not resolved). `friction_power_per_speed` (the work of the creep forces) is the better estimate of the
 //! dissipation on a given grid.
 //!
 //! ## CONTACT
@@ -449,20 +449,20 @@ pub struct ExactResult {
     pub mz: f64,
     /// Slipping share of the contact area [-], 0..=1.
     pub slip_fraction: f64,
-    /// Friction power per rolling speed W/V = sum |p . s| dA \[N\] (= J/m),
-    /// summed over the elements with their discrete slip. It converges
-    /// from below, at first order in 1/n (reference case of the module
-    /// docs: 10.8 % below `creep_work_per_speed` at n = 40, 5.6 % at
-    /// n = 80); prefer `creep_work_per_speed` for the dissipation itself.
+    /// Friction power per rolling speed W/V \[N\] (= J/m), as the work of
+    /// the creep forces per rolling distance -(Fx xi + Fy eta + Mz phi). In
+    /// the continuum theory this is the dissipated power (steady rolling
+    /// stores no elastic energy: integral p . du/dx dA = 0 for the
+    /// symmetric kernel); on the grid it converges with the forces, from
+    /// above (reference case: +2.6 % at n = 40, +1.3 % at n = 80 against
+    /// the common Richardson extrapolation of both estimates,
+    /// 21.05..21.11 N). The report's `friction_power_per_speed`.
     pub friction_power_per_speed: f64,
-    /// Work of the creep forces per rolling distance
-    /// -(Fx xi + Fy eta + Mz phi) \[N\] (= J/m). In the continuum theory this
-    /// equals the friction power W/V (steady rolling stores no elastic
-    /// energy: integral p . du/dx dA = 0 for the symmetric kernel); on
-    /// the grid it converges with the forces, from above (reference case:
-    /// +2.6 % at n = 40, +1.3 % at n = 80 against the common Richardson
-    /// extrapolation of both estimates, 21.05..21.11 N).
-    pub creep_work_per_speed: f64,
+    /// The element sum of |p . s| dA \[N\] with the discrete slip: it
+    /// converges from below, at first order in 1/n (reference case of the
+    /// module docs: 10.8 % below `friction_power_per_speed` at n = 40,
+    /// 5.6 % at n = 80). The report's `slip_power_sum_per_speed`.
+    pub slip_power_sum_per_speed: f64,
     /// Gauss-Seidel sweeps done.
     pub iterations: usize,
     /// Largest traction change of the last sweep over mu p0 [-].
@@ -677,8 +677,8 @@ impl ExactSolver {
             fy,
             mz,
             slip_fraction,
-            friction_power_per_speed: power,
-            creep_work_per_speed: -(fx * xi + fy * eta + mz * phi),
+            friction_power_per_speed: -(fx * xi + fy * eta + mz * phi),
+            slip_power_sum_per_speed: power,
             iterations,
             residual: if residual.is_finite() {
                 residual
