@@ -2,6 +2,7 @@
 //! ([`schema`]), validated once into a [`Problem`] ([`resolve`]), a
 //! [`Report`] out ([`report`]). Every field is SI; see the README.
 
+mod jsonpath;
 pub mod report;
 pub mod resolve;
 pub mod schema;

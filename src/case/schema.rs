@@ -232,37 +232,21 @@ pub enum KinematicsInput {
 /// [`InputError::Invalid`] with the dotted path (e.g. `creepage.spin`) for
 /// syntax errors, missing or unknown fields and wrong types.
 pub fn parse_case(json: &str) -> Result<Case, InputError> {
-    let de = &mut serde_json::Deserializer::from_str(json);
-    let case: Case = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
-        // serde_path_to_error writes `.` for the top level and `?` for a
-        // segment it could not name (a text cut off where a key belongs):
-        // the error is then one of the enclosing object, or of the case.
-        let path = e.path().to_string();
-        let mut segments: Vec<&str> = path.split('.').collect();
-        while segments.last().is_some_and(|s| s.is_empty() || *s == "?") {
-            segments.pop();
-        }
-        let field = if segments.is_empty() || segments.contains(&"?") {
-            "case".to_string()
-        } else {
-            segments.join(".")
-        };
-        let message = e.into_inner().to_string();
-        count_range_error(&field, &message).unwrap_or(InputError::Invalid {
-            field: field.into(),
-            message: message.into(),
-        })
-    })?;
     let invalid = |field: String, message: String| InputError::Invalid {
         field: field.into(),
         message: message.into(),
     };
-    de.end()
-        .map_err(|e| invalid("case".into(), e.to_string()))?;
+    let case: Case = serde_json::from_str(json).map_err(|e| {
+        // The field where serde_json stopped (the enclosing object for a
+        // missing field, the value begun for a text cut short).
+        let field = super::jsonpath::path_at(json, e.line(), e.column(), e.is_eof());
+        let message = e.to_string();
+        count_range_error(&field, &message).unwrap_or_else(|| invalid(field, message))
+    })?;
     // serde reads a struct from an array too (its fields in order); the
     // schema has no arrays, and an error about `material.shear_modulus`
     // would name a field the case does not write.
-    if let Some(path) = first_array(json) {
+    if let Some(path) = super::jsonpath::first_array(json) {
         return Err(invalid(
             path,
             "expected an object or a number, found an array".into(),
@@ -282,55 +266,4 @@ fn count_range_error(field: &str, message: &str) -> Option<InputError> {
         .find_map(|p| message.strip_prefix(p))?;
     let value = crate::page::parse_f64(number.split('`').next()?)?;
     Some(limit.error(value))
-}
-
-/// The dotted path of the first array in a JSON text already parsed as a
-/// case (so well formed): a scan that follows strings and the keys of the
-/// enclosing objects, without building the document.
-fn first_array(json: &str) -> Option<String> {
-    let mut keys: Vec<String> = Vec::new();
-    // The key just read, waiting for its value (`"key": ...`).
-    let mut key: Option<String> = None;
-    let mut bytes = json.char_indices();
-    while let Some((i, c)) = bytes.next() {
-        match c {
-            '"' => {
-                let start = i + 1;
-                let mut end = start;
-                let mut escaped = false;
-                for (j, d) in bytes.by_ref() {
-                    if escaped {
-                        escaped = false;
-                    } else if d == '\\' {
-                        escaped = true;
-                    } else if d == '"' {
-                        end = j;
-                        break;
-                    }
-                }
-                // A string followed by ':' is a key.
-                let rest = json[end + 1..].trim_start();
-                if rest.starts_with(':') {
-                    key = Some(json[start..end].to_string());
-                }
-            }
-            '{' => keys.push(key.take().unwrap_or_default()),
-            '}' => {
-                keys.pop();
-            }
-            '[' => {
-                let mut path: Vec<String> =
-                    keys.iter().filter(|k| !k.is_empty()).cloned().collect();
-                path.extend(key.take());
-                return Some(if path.is_empty() {
-                    "case".into()
-                } else {
-                    path.join(".")
-                });
-            }
-            ',' => key = None,
-            _ => {}
-        }
-    }
-    None
 }

@@ -22,17 +22,10 @@ fn problem(case_json: &str) -> Result<(Case, Problem), JsValue> {
 }
 
 fn sweep_spec(sweep_json: &str) -> Result<SweepSpec, JsValue> {
-    let de = &mut serde_json::Deserializer::from_str(sweep_json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path.is_empty() || path == "." || path == "?" {
-            "sweep".to_string()
-        } else {
-            format!("sweep.{path}")
-        };
+    serde_json::from_str(sweep_json).map_err(|e| {
         js_error(&InputError::Invalid {
-            field: field.into(),
-            message: e.into_inner().to_string().into(),
+            field: "sweep".into(),
+            message: e.to_string().into(),
         })
     })
 }
