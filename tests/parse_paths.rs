@@ -86,6 +86,16 @@ fn error_paths_are_the_tracked_paths_over_the_corpus_mutations() {
         let mut c = base.clone();
         c.as_object_mut().unwrap().remove("normal_load");
         texts.push(c.to_string());
+        // Unknown variants, as a key and as a value.
+        let mut c = base.clone();
+        c["contact"] = serde_json::json!({"bogus": {"a": 1}});
+        texts.push(c.to_string());
+        let mut c = base.clone();
+        c["kalker"] = serde_json::json!({"method": "bogus"});
+        texts.push(c.to_string());
+        let mut c = base.clone();
+        c["fastsim"] = serde_json::json!({"bound": "bogus", "nx": 10});
+        texts.push(c.to_string());
         let whole = base.to_string();
         for cut in [1, whole.len() / 3, whole.len() / 2, whole.len() - 1] {
             texts.push(whole[..cut].to_string());

@@ -32,9 +32,9 @@ struct Scan {
 }
 
 impl Scan {
-    /// The path; `pending` counts a key whose `:` has not been read and a
-    /// complete scalar value's key.
-    fn path(&self, pending: bool) -> String {
+    /// The path; `pending` counts a key whose `:` has not been read, `done`
+    /// the key of a complete scalar value.
+    fn path(&self, pending: bool, done: bool) -> String {
         let mut parts: Vec<&str> = self
             .frames
             .iter()
@@ -44,10 +44,9 @@ impl Scan {
         if self.frames.last().is_some_and(|f| f.object) {
             let key = if self.closed {
                 None
-            } else if pending {
-                self.key.as_ref().or(self.pending.as_ref())
             } else {
-                self.key.as_ref().filter(|_| !self.value_done)
+                let committed = self.key.as_ref().filter(|_| done || !self.value_done);
+                committed.or(self.pending.as_ref().filter(|_| pending))
             };
             if let Some(k) = key {
                 parts.push(k);
@@ -119,7 +118,7 @@ fn scan(json: &str, stop: usize, mut on_array: impl FnMut(String) -> bool) -> Sc
             }
             b'{' => s.open(true),
             b'[' => {
-                if on_array(s.path(false)) {
+                if on_array(s.path(false, false)) {
                     return s;
                 }
                 s.open(false);
@@ -142,13 +141,11 @@ fn scan(json: &str, stop: usize, mut on_array: impl FnMut(String) -> bool) -> Sc
                 continue;
             }
             b'}' | b']' => s.close(),
-            b',' => {
-                if s.frames.last().is_some_and(|f| f.object) {
-                    s.key = None;
-                    s.pending = None;
-                    s.closed = false;
-                    s.expect_key = true;
-                }
+            b',' if s.frames.last().is_some_and(|f| f.object) => {
+                s.key = None;
+                s.pending = None;
+                s.closed = false;
+                s.expect_key = true;
             }
             _ => {}
         }
@@ -169,14 +166,32 @@ fn offset_of(json: &str, line: usize, column: usize) -> usize {
     (line_start + column).min(json.len())
 }
 
-/// The dotted path of the field at a serde_json error position: `case`
-/// for the top level. The key just read counts, its `:` read or not (an
-/// unknown key, a value of the wrong type), unless its value is an object
-/// already closed (then the error is its parent's, as a missing field);
-/// in a text cut short (`cut`), only a key whose value is still being read
-/// counts (as a deserialiser that tracks its path would say).
-pub(crate) fn path_at(json: &str, line: usize, column: usize, cut: bool) -> String {
-    scan(json, offset_of(json, line, column), |_| false).path(!cut)
+/// What kind of error a position belongs to, for which key it names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum ErrorKind {
+    /// About a value or a key (a wrong type, an unknown field): the key
+    /// just read counts, its `:` read or not.
+    Value,
+    /// An unknown enum variant: a variant written as a key (`{"bogus":
+    /// ...}`) is the enclosing field's error, a variant written as a value
+    /// its key's.
+    Variant,
+    /// A text cut short: only a key whose value is still being read
+    /// counts.
+    Cut,
+}
+
+/// The dotted path of the field at a serde_json error position (`case` for
+/// the top level), as a deserialiser that tracks its path would name it;
+/// a key whose value is an object already closed never counts (the error
+/// is then its parent's, as for a missing field).
+pub(crate) fn path_at(json: &str, line: usize, column: usize, kind: ErrorKind) -> String {
+    let s = scan(json, offset_of(json, line, column), |_| false);
+    match kind {
+        ErrorKind::Value => s.path(true, true),
+        ErrorKind::Variant => s.path(false, true),
+        ErrorKind::Cut => s.path(false, false),
+    }
 }
 
 /// The dotted path of the first array in `json`, if it has one (the case
@@ -199,7 +214,7 @@ mod tests {
         let j = r#"{"a": 1, "contact": {"semi_axes": {"a": 0.1, "b": "x"}}, "z": [1]}"#;
         let at = |needle: &str, after: usize| {
             let i = j.find(needle).unwrap() + after;
-            scan(j, i, |_| false).path(true)
+            scan(j, i, |_| false).path(true, true)
         };
         assert_eq!(at("\"a\"", 3), "a");
         assert_eq!(at("\"x\"", 3), "contact.semi_axes.b");

@@ -2,6 +2,7 @@
 //! (see the README), with their documented defaults. Nothing here checks
 //! a range: [`Case::resolve`] does that, once.
 
+use super::jsonpath::ErrorKind;
 use crate::constant_coefficient::ConstantCoefficients;
 use crate::creepage::Creepage;
 use crate::creepage::{CurveKinematics, WheelSpeedKinematics, WheelsetKinematics};
@@ -239,8 +240,15 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
     let case: Case = serde_json::from_str(json).map_err(|e| {
         // The field where serde_json stopped (the enclosing object for a
         // missing field, the value begun for a text cut short).
-        let field = super::jsonpath::path_at(json, e.line(), e.column(), e.is_eof());
         let message = e.to_string();
+        let kind = if e.is_eof() {
+            ErrorKind::Cut
+        } else if message.starts_with("unknown variant") {
+            ErrorKind::Variant
+        } else {
+            ErrorKind::Value
+        };
+        let field = super::jsonpath::path_at(json, e.line(), e.column(), kind);
         count_range_error(&field, &message).unwrap_or_else(|| invalid(field, message))
     })?;
     // serde reads a struct from an array too (its fields in order); the
