@@ -12,6 +12,7 @@ use railcontact::contact::Contact;
 use railcontact::creepage::Creepage;
 use railcontact::exact::{ExactOptions, ExactScheme, ExactSolver};
 use railcontact::hertz::ContactEllipse;
+use railcontact::map::GridMethod;
 use railcontact::material::Material;
 use std::time::Duration;
 

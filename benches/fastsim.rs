@@ -10,6 +10,7 @@ use railcontact::creepage::Creepage;
 use railcontact::fastsim::{fastsim_curve, FastsimOptions, FastsimSolver};
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::kalker_coefficients_tabulated;
+use railcontact::map::GridMethod;
 use railcontact::material::Material;
 use std::time::Duration;
 

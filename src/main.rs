@@ -15,6 +15,7 @@ mod cli {
     use railcontact::exact::ExactSolver;
     use railcontact::fastsim::FastsimSolver;
     use railcontact::limits::SWEEP_POINTS;
+    use railcontact::map::GridMethod;
     use railcontact::plot::slipmap::draw_slip_map;
     use railcontact::plot::style::Palette;
     use railcontact::sweep::{saturation_curves, SweepDirection, SweepSpec};

@@ -8,8 +8,60 @@
 //! FASTSIM's rows are its strips (nx elements each, dx per strip); the
 //! exact theory's are the grid rows inside the ellipse (dx = 2a/n).
 
+use crate::contact::Contact;
+use crate::creepage::Creepage;
+use crate::error::InputError;
 use crate::fmath::Libm;
 use serde::{Deserialize, Serialize};
+
+/// Options of a grid method that check themselves once.
+pub trait CheckedOptions: Sized {
+    /// The options, checked.
+    ///
+    /// # Errors
+    /// [`InputError::OutOfRange`] naming the option (`fastsim.nx`,
+    /// `exact.n`, ...).
+    fn validated(self) -> Result<Self, InputError>;
+}
+
+/// A method that solves the tangential problem on a grid (FASTSIM, the
+/// exact theory) and fills an [`ElementMap`]. The contact and creepage are
+/// valid by construction; only the options can be wrong, and they are
+/// checked once ([`GridMethod::solve`]) or by the caller
+/// ([`GridMethod::solve_checked`]).
+pub trait GridMethod {
+    /// The grid and solver options.
+    type Options: CheckedOptions + Copy;
+    /// The totals of a solve.
+    type Totals;
+
+    /// Solves one case with options already checked; the map stays in the
+    /// workspace.
+    fn solve_checked(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &Self::Options,
+    ) -> Self::Totals;
+
+    /// The element map of the last solve (empty before the first).
+    fn map(&self) -> &ElementMap;
+
+    /// Checks the options and solves one case.
+    ///
+    /// # Errors
+    /// The options' [`CheckedOptions::validated`] error; the workspace then
+    /// keeps the previous map.
+    fn solve(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &Self::Options,
+    ) -> Result<Self::Totals, InputError> {
+        let options = options.validated()?;
+        Ok(self.solve_checked(contact, creepage, &options))
+    }
+}
 
 /// A contact patch cut into elements, with each element's state.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

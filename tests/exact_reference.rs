@@ -13,6 +13,7 @@ use railcontact::creepage::Creepage;
 use railcontact::exact::{ExactOptions, ExactResult, ExactScheme, ExactSolver};
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
+use railcontact::map::GridMethod;
 use railcontact::material::Material;
 use railcontact::InputError;
 

@@ -10,6 +10,7 @@ use railcontact::fastsim::{
 };
 use railcontact::hertz::ContactEllipse;
 use railcontact::kalker::{kalker_coefficients_tabulated, KalkerCoefficients};
+use railcontact::map::GridMethod;
 use railcontact::material::Material;
 use std::f64::consts::PI;
 

@@ -7,6 +7,7 @@
 //! size under `make bench`).
 #![cfg(target_arch = "wasm32")]
 
+use railcontact::map::GridMethod;
 use railcontact::web::api::{
     element_map_csv, element_map_json, element_map_svg, evaluate, normalise_case, sweep_csv,
 };

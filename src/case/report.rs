@@ -15,6 +15,7 @@ use crate::hertz::ContactEllipse;
 use crate::kalker::{self, KalkerCoefficients, KalkerMethod};
 use crate::laws::creep_force_law;
 use crate::linear::{creep_force_linear, CreepForces};
+use crate::map::GridMethod;
 use crate::material::Material;
 use crate::model::laws;
 use crate::power::{friction_power, FrictionPower};
@@ -321,7 +322,7 @@ impl Problem {
         let speed = self.speed();
         let mu_n = contact.mu_n();
         let n = contact.normal_load();
-        let fastsim = solver.solve_valid(contact, creepage, self.fastsim());
+        let fastsim = solver.solve_checked(contact, creepage, self.fastsim());
         let lin = creep_force_linear(contact, creepage);
         let power_of = |f: &CreepForces| friction_power(contact, f, creepage, speed);
         let mut law_reports = BTreeMap::new();
@@ -359,7 +360,7 @@ impl Problem {
             contact.poisson_ratio(),
         )?;
         let exact = self.exact().map(|options| {
-            let r = ExactSolver::new().solve_valid(contact, creepage, options);
+            let r = ExactSolver::new().solve_checked(contact, creepage, options);
             power.insert("exact".to_string(), power_of(&r.forces()));
             ExactReport::new(&r, *options, mu_n)
         });

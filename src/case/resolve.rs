@@ -21,6 +21,7 @@ use crate::hertz::{
 use crate::kalker::KalkerMethod;
 use crate::laws::LawParams;
 use crate::limits;
+use crate::map::CheckedOptions;
 
 /// A case's validated inputs: the contact and everything the report's
 /// sections need. Made only by [`Case::resolve`].

@@ -337,6 +337,7 @@
 //! use railcontact::creepage::Creepage;
 //! use railcontact::exact::{ExactOptions, ExactSolver};
 //! use railcontact::hertz::ContactEllipse;
+//! use railcontact::map::GridMethod;
 //! use railcontact::material::Material;
 //!
 //! let m = Material::from_shear(8.2e10, 0.25).unwrap();
@@ -363,7 +364,7 @@ use crate::creepage::Creepage;
 use crate::error::InputError;
 use crate::limits;
 use crate::linear::CreepForces;
-use crate::map::ElementMap;
+use crate::map::{CheckedOptions, ElementMap, GridMethod};
 use influence::RollingKernel;
 use serde::{Deserialize, Serialize};
 /// Grids with at least this many elements per side start from the
@@ -424,13 +425,13 @@ impl Default for ExactOptions {
     }
 }
 
-impl ExactOptions {
+impl CheckedOptions for ExactOptions {
     /// Checks the options.
     ///
     /// # Errors
     /// [`InputError::OutOfRange`] naming `exact.n`, `exact.max_iterations`
     /// or `exact.tolerance`.
-    pub fn validated(self) -> Result<Self, InputError> {
+    fn validated(self) -> Result<Self, InputError> {
         limits::EXACT_N.check_count(self.n)?;
         limits::EXACT_MAX_ITERATIONS.check_count(self.max_iterations)?;
         limits::EXACT_TOLERANCE.check(self.tolerance)?;
@@ -525,25 +526,7 @@ impl ExactSolver {
         Self::default()
     }
 
-    /// Solves one steady rolling case; the map stays in the workspace.
-    ///
-    /// # Errors
-    /// [`InputError::OutOfRange`] for a bad option (`exact.n`,
-    /// `exact.max_iterations`, `exact.tolerance`; the contact and creepage
-    /// are valid by construction); the workspace then keeps the previous
-    /// map.
-    pub fn solve(
-        &mut self,
-        contact: &Contact,
-        creepage: &Creepage,
-        options: &ExactOptions,
-    ) -> Result<ExactResult, InputError> {
-        let options = options.validated()?;
-        Ok(self.solve_valid(contact, creepage, &options))
-    }
-
-    /// [`ExactSolver::solve`] for options already validated.
-    pub(crate) fn solve_valid(
+    fn steady_rolling(
         &mut self,
         contact: &Contact,
         creepage: &Creepage,
@@ -689,11 +672,6 @@ impl ExactSolver {
         }
     }
 
-    /// The element map of the last solve (empty before the first).
-    pub fn map(&self) -> &ElementMap {
-        &self.map
-    }
-
     /// Number of active elements of the last grid.
     pub fn len(&self) -> usize {
         self.map.len()
@@ -702,6 +680,24 @@ impl ExactSolver {
     /// True before the first solve.
     pub fn is_empty(&self) -> bool {
         self.map.is_empty()
+    }
+}
+
+impl GridMethod for ExactSolver {
+    type Options = ExactOptions;
+    type Totals = ExactResult;
+
+    fn solve_checked(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &ExactOptions,
+    ) -> ExactResult {
+        self.steady_rolling(contact, creepage, options)
+    }
+
+    fn map(&self) -> &ElementMap {
+        &self.map
     }
 }
 

@@ -4,6 +4,7 @@ use super::{FastsimOptions, FastsimResult, FastsimSolver};
 use crate::contact::Contact;
 use crate::creepage::Creepage;
 use crate::error::{out_of_range, InputError};
+use crate::map::{CheckedOptions, GridMethod};
 use serde::{Deserialize, Serialize};
 
 /// One point of a saturation curve.
@@ -84,7 +85,7 @@ pub fn fastsim_curve(
         .map(|(&scale, creepage)| FastsimCurvePoint {
             scale,
             creepage,
-            result: solver.solve_valid(contact, &creepage, &options),
+            result: solver.solve_checked(contact, &creepage, &options),
         })
         .collect())
 }

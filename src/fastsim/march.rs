@@ -3,8 +3,7 @@
 use super::{flexibilities_for, FastsimOptions, FastsimResult, Flexibilities, TractionBound};
 use crate::contact::Contact;
 use crate::creepage::Creepage;
-use crate::error::InputError;
-use crate::map::ElementMap;
+use crate::map::{ElementMap, GridMethod};
 use std::f64::consts::PI;
 
 /// What the geometry arrays were built for.
@@ -351,24 +350,7 @@ impl FastsimSolver {
         self.key = Some(key);
     }
 
-    /// Solves one FASTSIM case; the map stays in the workspace.
-    ///
-    /// # Errors
-    /// [`InputError::OutOfRange`] naming `fastsim.nx` or `fastsim.ny` for
-    /// a bad grid (the contact and creepage are valid by construction);
-    /// the workspace then keeps the previous map.
-    pub fn solve(
-        &mut self,
-        contact: &Contact,
-        creepage: &Creepage,
-        options: &FastsimOptions,
-    ) -> Result<FastsimResult, InputError> {
-        let options = options.validated()?;
-        Ok(self.solve_valid(contact, creepage, &options))
-    }
-
-    /// [`FastsimSolver::solve`] for options already validated.
-    pub(crate) fn solve_valid(
+    fn march(
         &mut self,
         contact: &Contact,
         creepage: &Creepage,
@@ -446,14 +428,27 @@ impl FastsimSolver {
         }
     }
 
-    /// The element map of the last solve (empty before the first).
-    pub fn map(&self) -> &ElementMap {
-        &self.map
-    }
-
     /// The factor applied to the centre pressures so that they sum to N
     /// (1 + O(n^-1.5); 0 before the first solve).
     pub fn pressure_scale(&self) -> f64 {
         self.pressure_scale
+    }
+}
+
+impl GridMethod for FastsimSolver {
+    type Options = FastsimOptions;
+    type Totals = FastsimResult;
+
+    fn solve_checked(
+        &mut self,
+        contact: &Contact,
+        creepage: &Creepage,
+        options: &FastsimOptions,
+    ) -> FastsimResult {
+        self.march(contact, creepage, options)
+    }
+
+    fn map(&self) -> &ElementMap {
+        &self.map
     }
 }

@@ -159,6 +159,7 @@
 //! use railcontact::creepage::Creepage;
 //! use railcontact::fastsim::{FastsimOptions, FastsimSolver};
 //! use railcontact::hertz::ContactEllipse;
+//! use railcontact::map::GridMethod;
 //! use railcontact::material::Material;
 //!
 //! let material = Material::from_shear(8.2e10, 0.25).unwrap();
@@ -185,6 +186,7 @@ pub use march::FastsimSolver;
 use crate::error::InputError;
 use crate::limits;
 use crate::linear::CreepForces;
+use crate::map::CheckedOptions;
 use serde::{Deserialize, Serialize};
 
 /// The traction bound mu p_n: which normal pressure p_n is used.
@@ -258,13 +260,13 @@ impl Default for FastsimOptions {
     }
 }
 
-impl FastsimOptions {
+impl CheckedOptions for FastsimOptions {
     /// Checks the grid sizes.
     ///
     /// # Errors
     /// [`InputError::OutOfRange`] naming `fastsim.nx` or `fastsim.ny` when
     /// 0 or above 1000.
-    pub fn validated(self) -> Result<Self, InputError> {
+    fn validated(self) -> Result<Self, InputError> {
         limits::FASTSIM_NX.check_count(self.nx)?;
         limits::FASTSIM_NY.check_count(self.ny)?;
         Ok(self)
@@ -308,6 +310,7 @@ mod tests {
     use crate::creepage::Creepage;
     use crate::hertz::ContactEllipse;
     use crate::kalker::kalker_coefficients_tabulated;
+    use crate::map::GridMethod;
     use crate::material::Material;
 
     /// Kalker's b/a = 1, nu = 1/4 coefficients on any ellipse (so that

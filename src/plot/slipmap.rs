@@ -47,6 +47,7 @@ fn element_colour(palette: &Palette, slipping: bool, traction_ratio: f64) -> RGB
 /// use railcontact::creepage::Creepage;
 /// use railcontact::fastsim::{FastsimOptions, FastsimSolver};
 /// use railcontact::hertz::ContactEllipse;
+/// use railcontact::map::GridMethod;
 /// use railcontact::material::Material;
 /// use railcontact::plot::{slipmap::draw_slip_map, style::Palette};
 ///
@@ -221,6 +222,7 @@ mod tests {
     use crate::creepage::Creepage;
     use crate::fastsim::{FastsimOptions, FastsimSolver};
     use crate::hertz::ContactEllipse;
+    use crate::map::GridMethod;
     use crate::material::Material;
 
     fn solved(nx: usize, ny: usize) -> FastsimSolver {

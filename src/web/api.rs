@@ -8,7 +8,7 @@ use crate::case::{normalise_json, parse_case, report_json, Case, Problem};
 use crate::error::InputError;
 use crate::exact::ExactSolver;
 use crate::fastsim::FastsimSolver;
-use crate::map::ElementMap;
+use crate::map::{ElementMap, GridMethod};
 use crate::plot::slipmap::draw_slip_map;
 use crate::plot::style::Palette;
 use crate::sweep::{curves, SweepSpec};

@@ -14,7 +14,7 @@ use super::{canvas_area, js_error, json, other_error, palette};
 use crate::case::{parse_case, report_json, Case, ExactReport, Problem, Report};
 use crate::error::InputError;
 use crate::fastsim::FastsimSolver;
-use crate::map::ElementMap;
+use crate::map::{CheckedOptions, ElementMap, GridMethod};
 use crate::model::MODELS;
 use crate::page;
 use crate::plot::curves::{draw_saturation_curves, CurveStyle};

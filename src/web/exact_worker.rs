@@ -8,6 +8,7 @@ use super::{js_error, json, other_error};
 use crate::case::{parse_case, ExactReport, Problem};
 use crate::error::InputError;
 use crate::exact::{ExactOptions, ExactSolver};
+use crate::map::GridMethod;
 use crate::sweep::{check_sweep, creepage_at, curve_value, sweep_values, SweepSpec};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -96,7 +97,7 @@ impl ExactWorker {
     pub fn solve_map(&mut self) -> Result<String, JsValue> {
         let job = self.job.as_ref().ok_or_else(|| other_error("no job"))?;
         let (contact, creepage) = (job.problem.contact(), job.problem.creepage());
-        let r = self.solver.solve_valid(contact, creepage, &job.options);
+        let r = self.solver.solve_checked(contact, creepage, &job.options);
         let result = ExactReport::new(&r, job.options, contact.mu_n());
         Ok(json(&Solution {
             result,
@@ -118,7 +119,7 @@ impl ExactWorker {
         let t = job.x[i.min(job.x.len() - 1)];
         let c = creepage_at(job.spec.direction, job.problem.creepage(), t);
         let contact = job.problem.contact();
-        let r = self.solver.solve_valid(contact, &c, &job.options);
+        let r = self.solver.solve_checked(contact, &c, &job.options);
         let value = curve_value(job.spec.direction, r.fx, r.fy, t, contact.mu_n());
         Ok(json(&CurvePoint {
             x: t,
