@@ -180,17 +180,6 @@ impl Contact {
         })
     }
 
-    /// The same contact with another friction coefficient.
-    ///
-    /// # Errors
-    /// [`InputError::OutOfRange`] naming `friction`.
-    pub fn with_friction(&self, friction: f64) -> Result<Contact, InputError> {
-        Ok(Contact {
-            friction: limits::FRICTION.check(friction)?,
-            ..*self
-        })
-    }
-
     /// The elastic constants.
     pub fn material(&self) -> &Material {
         &self.material

@@ -63,7 +63,6 @@ impl InputError {
         InputErrorData {
             field: self.field().to_string(),
             value: self.value().filter(|v| v.is_finite()),
-            value_text: self.value().map(|v| v.to_string()),
             allowed: self.allowed().map(str::to_string),
             message: self.to_string(),
         }
@@ -96,8 +95,6 @@ pub struct InputErrorData {
     pub field: String,
     /// The value given, when it is a finite number (JSON has no NaN).
     pub value: Option<f64>,
-    /// The value given as text (`NaN`, `inf` included), for range errors.
-    pub value_text: Option<String>,
     /// The allowed range in words, for range errors.
     pub allowed: Option<String>,
     /// The whole message, as the CLI prints it.

@@ -3,7 +3,7 @@
 //! page shows it (display unit, slider range). Every range check of the
 //! library, the CLI and the page goes through [`Limit::check`] (or
 //! [`Limit::check_count`]) of an entry here, and the page reads the same
-//! entries through the wasm module ([`page_fields`]), so a range is
+//! entries through the wasm module ([`crate::page::inputs`]), so a range is
 //! written once.
 //!
 //! ```
@@ -679,11 +679,6 @@ pub static ALL: &[&Limit] = &[
 /// The entry of a field path, if the table has one.
 pub fn limit(field: &str) -> Option<&'static Limit> {
     ALL.iter().copied().find(|l| l.field == field)
-}
-
-/// The quantities the page has an input for (those with a [`Display`]).
-pub fn page_fields() -> impl Iterator<Item = &'static Limit> {
-    ALL.iter().copied().filter(|l| l.display.is_some())
 }
 
 // ---- wheelset kinematics ----

@@ -191,14 +191,6 @@ pub static PAGE_INPUTS: &[PageInput] = &[
     },
 ];
 
-/// The choices of the page (selects), by the case field they set.
-pub const PAGE_CHOICES: &[(&str, &str)] = &[
-    ("method", "kalker.method"),
-    ("bound", "fastsim.bound"),
-    ("flex", "fastsim.flexibility"),
-    ("scheme", "exact.scheme"),
-];
-
 /// What the page needs to build one input.
 #[derive(Debug, Clone, Serialize)]
 pub struct InputMeta {

@@ -369,7 +369,7 @@ use influence::RollingKernel;
 use serde::{Deserialize, Serialize};
 /// Grids with at least this many elements per side start from the
 /// solution on the n/2 grid (nested iteration, see
-/// [`ExactSolver::solve`]).
+/// [`crate::map::GridMethod::solve`]).
 pub const NESTED_MIN_N: usize = 16;
 /// Loosest tolerance of the coarse solve of the warm start [-].
 pub const NESTED_TOLERANCE: f64 = 1e-3;

@@ -75,7 +75,7 @@
 //!   -(p . s) dA = |p . s| dA (traction opposes slip), s the dimensionless
 //!   slip. It equals the friction work per metre rolled [J/m]; multiply by
 //!   V [m/s] for watts. See the last item for the quadrature used.
-//! - the map (see [`FastsimSolver::map`]): per element centre (x, y), size
+//! - the map (see [`crate::map::GridMethod::map`]): per element centre (x, y), size
 //!   (dx, dy), pressure, traction (px, py), slipping flag and slip
 //!   (sx, sy) [-] (slip velocity per unit V). The slip of a slipping element
 //!   is s_i = L_i (p_i - p_trial,i)/step (i = x, y), zero in adhesion and
