@@ -78,9 +78,10 @@ use crate::fmath::Libm;
 use crate::limits::{self, Limit};
 use serde::{Deserialize, Serialize};
 
-/// The three creepages at the contact centre.
+/// The three creepages at the contact centre. Deserialising checks the
+/// ranges (as [`Creepage::new`]), so a case cannot carry a bad one.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, try_from = "CreepageFields")]
 pub struct Creepage {
     /// Longitudinal creepage xi [-], -1..1 (> 0 braking: xi = (V - omega R) / V).
     #[serde(default)]
@@ -91,6 +92,26 @@ pub struct Creepage {
     /// Spin creepage phi [rad/m], -1000..1000.
     #[serde(default)]
     pub spin: f64,
+}
+
+/// The fields of a [`Creepage`] as written, before the range check.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CreepageFields {
+    #[serde(default)]
+    longitudinal: f64,
+    #[serde(default)]
+    lateral: f64,
+    #[serde(default)]
+    spin: f64,
+}
+
+impl TryFrom<CreepageFields> for Creepage {
+    type Error = InputError;
+
+    fn try_from(f: CreepageFields) -> Result<Self, InputError> {
+        Creepage::new(f.longitudinal, f.lateral, f.spin)
+    }
 }
 
 impl Creepage {

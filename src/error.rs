@@ -68,6 +68,30 @@ impl InputError {
         }
     }
 
+    /// The range error whose message is `text` (as [`InputError`]'s
+    /// `Display` writes it, perhaps followed by serde_json's position),
+    /// back as the error: a type that checks itself while deserialised
+    /// can only hand serde a message.
+    pub fn from_range_message(text: &str) -> Option<InputError> {
+        let (field, rest) = text.split_once(" = ")?;
+        let (value, allowed) = rest.split_once(" is out of range: allowed ")?;
+        let allowed = match allowed.rfind(" at line ") {
+            Some(i) => &allowed[..i],
+            None => allowed,
+        };
+        let value = match value {
+            "NaN" => f64::NAN,
+            "inf" => f64::INFINITY,
+            "-inf" => f64::NEG_INFINITY,
+            v => serde_json::from_str(v).ok()?,
+        };
+        (!field.contains(' ')).then(|| InputError::OutOfRange {
+            field: field.to_string().into(),
+            value,
+            allowed: allowed.to_string().into(),
+        })
+    }
+
     /// Prefixes the field path, e.g. `a` becomes `contact.semi_axes.a`.
     pub fn within(self, prefix: &str) -> Self {
         match self {

@@ -34,13 +34,31 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// A contact ellipse: semi-axis `a` along the rolling direction x and `b`
-/// laterally along y.
+/// laterally along y. Deserialising checks the semi-axes (as
+/// [`ContactEllipse::new`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SemiAxesFields")]
 pub struct ContactEllipse {
     /// Semi-axis along the rolling direction a \[m\], 1e-6..1.
     pub a: f64,
     /// Lateral semi-axis b \[m\], 1e-6..1.
     pub b: f64,
+}
+
+/// The semi-axes of a [`ContactEllipse`] as written, before the check.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SemiAxesFields {
+    a: f64,
+    b: f64,
+}
+
+impl TryFrom<SemiAxesFields> for ContactEllipse {
+    type Error = InputError;
+
+    fn try_from(f: SemiAxesFields) -> Result<Self, InputError> {
+        ContactEllipse::new(f.a, f.b)
+    }
 }
 
 impl ContactEllipse {

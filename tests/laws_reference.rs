@@ -465,15 +465,14 @@ fn zero_c23_means_no_spin_force() {
 }
 
 /// The field a case with the reference contact and `extra` members
-/// fails on when resolved.
+/// fails on when read (a creepage checks itself) or resolved.
 fn resolve_error(extra: &str) -> String {
     let json = format!(
         r#"{{"normal_load": 8e4, "friction": 0.35,
             "contact": {{"semi_axes": {{"a": 0.006, "b": 0.004}}}}{extra}}}"#
     );
     parse_case(&json)
-        .unwrap()
-        .resolve()
+        .and_then(|c| c.resolve())
         .unwrap_err()
         .field()
         .to_string()

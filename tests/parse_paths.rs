@@ -114,7 +114,12 @@ fn error_paths_are_the_tracked_paths_over_the_corpus_mutations() {
             // range error, same field.
             let got = parse_case(&t).map(|_| ()).unwrap_err();
             checked += 1;
-            if got.field() != expected {
+            // A range checked while deserialising (a creepage) names its own
+            // field, inside the object the tracked path stops at.
+            let range = matches!(got, railcontact::InputError::OutOfRange { .. });
+            let agrees = got.field() == expected
+                || (range && got.field().starts_with(&format!("{expected}.")));
+            if !agrees {
                 differ.push(format!(
                     "{}: {} vs tracked {expected}: {}",
                     file.display(),

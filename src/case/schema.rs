@@ -248,6 +248,10 @@ pub fn parse_case(json: &str) -> Result<Case, InputError> {
         } else {
             ErrorKind::Value
         };
+        // A range checked while deserialising (Creepage) comes back whole.
+        if let Some(range) = InputError::from_range_message(&message) {
+            return range;
+        }
         let field = super::jsonpath::path_at(json, e.line(), e.column(), kind);
         count_range_error(&field, &message).unwrap_or_else(|| invalid(field, message))
     })?;
