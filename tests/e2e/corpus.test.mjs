@@ -221,8 +221,9 @@ const BAD = {
   grid: ["0", "2.5", "1001"], exactn: ["500", "1", "2.5"],
 };
 
-// Pairs where the faces are known to disagree (reported, not yet fixed in
-// the core): key=text -> why. Each still runs, as a "todo" test.
+// Pairs where the faces are known to disagree, key=text -> why (none
+// now). A pair listed here still runs, and the test below fails while it
+// disagrees.
 const KNOWN = {};
 
 function setPath(obj, dotted, value) {
@@ -255,7 +256,7 @@ async function pageMessage(page, key, text) {
 }
 
 // What became of the KNOWN pairs (and of BAD keys the page has no input
-// for), reported by the todo test below.
+// for), checked by the test below.
 const knownOutcome = [];
 
 const errorCases = Object.entries(BAD).flatMap(([key, texts]) => texts.map((text) => ({ key, text })));
@@ -309,7 +310,7 @@ test("an out-of-range value: the page's message and the CLI's error name the sam
   if (missing.length) knownOutcome.push({ id: `inputs ${missing.join(", ")}`, agree: false, shown: "not in calc.inputs()", said: "" });
 });
 
-// Known disagreements, reported as todo (they run, and say when fixed).
+// No disagreement left: every KNOWN pair agrees, every BAD key is an input.
 test("no known disagreement between the faces is left (every KNOWN pair agrees, every BAD key is an input)", () => {
   const open = knownOutcome.filter((k) => !k.agree);
   for (const k of open) console.log(`# disagreement ${k.id}: page ${JSON.stringify(k.shown)} vs CLI ${JSON.stringify(k.said)}`);
