@@ -125,44 +125,6 @@ pub struct InputErrorData {
     pub message: String,
 }
 
-/// Checks `lo <= value <= hi` (inclusive bounds) and finiteness.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] when `value` is NaN, infinite or outside the
-/// bounds; `allowed` is the range in words for the message.
-pub fn check_closed(
-    field: &'static str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    allowed: &'static str,
-) -> Result<f64, InputError> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(out_of_range(field, value, allowed))
-    }
-}
-
-/// Checks `lo < value <= hi` (open below) and finiteness.
-///
-/// # Errors
-/// [`InputError::OutOfRange`] when `value` is NaN, infinite, `<= lo` or
-/// `> hi`.
-pub fn check_positive_upto(
-    field: &'static str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    allowed: &'static str,
-) -> Result<f64, InputError> {
-    if value.is_finite() && value > lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(out_of_range(field, value, allowed))
-    }
-}
-
 /// Builds an [`InputError::OutOfRange`].
 pub fn out_of_range(field: &'static str, value: f64, allowed: &'static str) -> InputError {
     InputError::OutOfRange {
@@ -177,19 +139,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nan_is_rejected_with_field_and_range() {
-        let e = check_closed("friction", f64::NAN, 0.0, 1.0, "0 < mu <= 1").unwrap_err();
-        let msg = e.to_string();
-        assert!(msg.contains("friction") && msg.contains("NaN") && msg.contains("0 < mu <= 1"));
-    }
-
-    #[test]
-    fn open_lower_bound_excludes_zero() {
-        assert!(check_positive_upto("normal_load", 0.0, 0.0, 1e7, "").is_err());
-        assert_eq!(
-            check_positive_upto("normal_load", 1.0, 0.0, 1e7, ""),
-            Ok(1.0)
-        );
+    fn a_range_message_comes_back_as_the_error() {
+        let e = crate::limits::LONGITUDINAL_CREEPAGE.error(5.0);
+        let text = format!("{e} at line 1 column 80");
+        assert_eq!(InputError::from_range_message(&text), Some(e));
+        assert_eq!(InputError::from_range_message("missing field `a`"), None);
     }
 
     #[test]

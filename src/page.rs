@@ -27,10 +27,10 @@ use crate::exact::ExactOptions;
 use crate::fastsim::FastsimOptions;
 use crate::fmath::Libm;
 use crate::laws::LawParams;
-use crate::limits::{self, Limit};
+use crate::limits::{self, format_bound, Limit};
 use crate::map::Element;
 use crate::model::{ModelKind, MODELS};
-use crate::sweep::{SweepDirection, SweepSpec};
+use crate::sweep::{end_limit, SweepDirection, SweepSpec};
 use serde::Serialize;
 
 /// When an input is shown.
@@ -468,8 +468,8 @@ pub fn slider_position(field: &str, text: &str) -> Option<f64> {
     }
 }
 
-/// The keys of an enum's serde names, for the choices.
-fn key_of<T: Serialize>(v: &T) -> String {
+/// The serde name of an enum value (`"table"`, `"longitudinal"`).
+pub(crate) fn key_of<T: Serialize>(v: &T) -> String {
     serde_json::to_string(v)
         .unwrap_or_default()
         .trim_matches('"')
@@ -554,11 +554,20 @@ pub fn contact_mode(case: &Case) -> &'static str {
     }
 }
 
+/// The radii of the first preset's contact: the 460 mm wheel with a
+/// conical tread on the 300 mm rail head its note describes.
+const PRESET_RADII: crate::hertz::ContactRadii = crate::hertz::ContactRadii {
+    wheel_rolling: Some(0.46),
+    wheel_transverse: None,
+    rail_transverse: Some(0.3),
+    rail_longitudinal: None,
+};
+
 /// Gives the contact another way, keeping the ellipse where the new way
-/// can say it (semi-axes always; curvatures and shape from the current
-/// Hertz solution, when the contact came from one); otherwise, and for
-/// radii (which the ellipse does not determine), it starts from the first
-/// preset's contact (radii: a 460 mm wheel on a 300 mm rail head).
+/// can say it: semi-axes always, curvatures and shape from the current
+/// Hertz solution when the contact came from one, else from the first
+/// preset's; radii, which the ellipse does not determine, start from
+/// [`PRESET_RADII`].
 ///
 /// # Errors
 /// [`InputError::Invalid`] naming `contact` for an unknown mode.
@@ -567,49 +576,41 @@ pub fn set_contact_mode(case: &mut Case, mode: &str) -> Result<(), InputError> {
     if contact_mode(case) == mode {
         return Ok(());
     }
-    let report = case.evaluate().ok();
-    let curvatures = report
-        .as_ref()
-        .and_then(|r| Some((r.contact.curvature_a?, r.contact.curvature_b?)));
-    // The first preset's wheel (0.46 m) on its rail head (0.3 m).
-    let (a0, b0) = (1.0 / 0.92, 1.0 / 0.6);
-    case.contact = match mode {
-        "semi_axes" => match &report {
-            Some(r) => ContactInput::SemiAxes(SemiAxes {
-                a: r.contact.a,
-                b: r.contact.b,
-            }),
-            None => ContactInput::SemiAxes(SemiAxes { a: 0.006, b: 0.006 }),
-        },
-        "curvatures" => {
-            let (a, b) = curvatures.unwrap_or((a0, b0));
-            ContactInput::Curvatures(Curvatures { a, b })
-        }
-        "shape" => match (&report, curvatures) {
-            (Some(r), Some((a, b))) => ContactInput::Shape(Shape {
-                b_over_a: r.contact.b_over_a,
-                curvature_sum: a + b,
-            }),
-            _ => ContactInput::Shape(Shape {
-                b_over_a: 0.752,
-                curvature_sum: 2.754,
-            }),
-        },
-        "radii" => ContactInput::Radii(crate::hertz::ContactRadii {
-            wheel_rolling: Some(0.46),
-            rail_transverse: Some(0.3),
-            ..Default::default()
+    let unknown = || InputError::Invalid {
+        field: "contact".into(),
+        message: format!(
+            "\"{}\" is not one of shape, radii, curvatures, semi_axes",
+            mode.chars().take(24).collect::<String>()
+        )
+        .into(),
+    };
+    if !["shape", "radii", "curvatures", "semi_axes"].contains(&mode) {
+        return Err(unknown());
+    }
+    // The ellipse to keep: this case's, or the first preset's where this
+    // case has none (or no curvatures, which shape and curvatures need).
+    let current = case.evaluate().ok();
+    let preset = preset_case(0).and_then(|c| c.evaluate().ok());
+    let needs_curvatures = mode == "shape" || mode == "curvatures";
+    let source = current
+        .iter()
+        .chain(preset.iter())
+        .find(|r| !needs_curvatures || r.contact.curvature_a.is_some())
+        .map(|r| r.contact)
+        .ok_or_else(unknown)?;
+    let curvatures = source.curvature_a.zip(source.curvature_b);
+    case.contact = match (mode, curvatures) {
+        ("semi_axes", _) => ContactInput::SemiAxes(SemiAxes {
+            a: source.a,
+            b: source.b,
         }),
-        _ => {
-            return Err(InputError::Invalid {
-                field: "contact".into(),
-                message: format!(
-                    "\"{}\" is not one of shape, radii, curvatures, semi_axes",
-                    mode.chars().take(24).collect::<String>()
-                )
-                .into(),
-            })
-        }
+        ("curvatures", Some((a, b))) => ContactInput::Curvatures(Curvatures { a, b }),
+        ("shape", Some((a, b))) => ContactInput::Shape(Shape {
+            b_over_a: source.b_over_a,
+            curvature_sum: a + b,
+        }),
+        ("radii", _) => ContactInput::Radii(PRESET_RADII),
+        _ => return Err(unknown()),
     };
     Ok(())
 }
@@ -810,10 +811,9 @@ pub struct SweepAxis {
     pub unit: &'static str,
     /// Axis label with its unit.
     pub label: &'static str,
-    /// The default upper end, display units.
+    /// The default upper end, display units (the largest is the swept
+    /// creepage's own range, [`crate::sweep::end_limit`]).
     pub default_max: f64,
-    /// The largest upper end, display units.
-    pub max: f64,
 }
 
 /// The curves panel's axes.
@@ -824,7 +824,6 @@ pub const SWEEP_AXES: &[(SweepAxis, f64)] = &[
             unit: "‰",
             label: "longitudinal creepage ξ [‰]",
             default_max: 10.0,
-            max: 1000.0,
         },
         1e-3,
     ),
@@ -834,7 +833,6 @@ pub const SWEEP_AXES: &[(SweepAxis, f64)] = &[
             unit: "‰",
             label: "lateral creepage η [‰]",
             default_max: 10.0,
-            max: 1000.0,
         },
         1e-3,
     ),
@@ -844,7 +842,6 @@ pub const SWEEP_AXES: &[(SweepAxis, f64)] = &[
             unit: "rad/m",
             label: "spin creepage φ [rad/m]",
             default_max: 5.0,
-            max: 1000.0,
         },
         1.0,
     ),
@@ -854,7 +851,6 @@ pub const SWEEP_AXES: &[(SweepAxis, f64)] = &[
             unit: "× case",
             label: "factor on the current creepages [-]",
             default_max: 10.0,
-            max: 1000.0,
         },
         1.0,
     ),
@@ -884,12 +880,20 @@ pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<SweepSpec
         field: "sweep.direction".into(),
         message: "not one of longitudinal, lateral, spin, combined".into(),
     })?;
-    let allowed = format!("0 < value <= {} {}", axis.max, axis.unit);
+    let direction = match direction {
+        "lateral" => SweepDirection::Lateral,
+        "spin" => SweepDirection::Spin,
+        "combined" => SweepDirection::Combined,
+        _ => SweepDirection::Longitudinal,
+    };
+    // The largest end: the swept quantity's own range, in display units.
+    let largest = end_limit(direction, "sweep.to").max / factor;
+    let allowed = format!("0 < value <= {} {}", format_bound(largest), axis.unit);
     let v = parse_shifted(max.trim(), 0).ok_or_else(|| InputError::Invalid {
         field: "sweep.to".into(),
         message: format!("enter a number in {} ({allowed})", axis.unit).into(),
     })?;
-    if !(v > 0.0 && v <= axis.max) {
+    if !(v > 0.0 && v <= largest) {
         return Err(InputError::OutOfRange {
             field: "sweep.to".into(),
             value: v,
@@ -897,12 +901,6 @@ pub fn sweep_spec(direction: &str, max: &str, points: usize) -> Result<SweepSpec
         });
     }
     let to = parse_shifted(max.trim(), decade(factor)).unwrap_or(v * factor);
-    let direction = match direction {
-        "lateral" => SweepDirection::Lateral,
-        "spin" => SweepDirection::Spin,
-        "combined" => SweepDirection::Combined,
-        _ => SweepDirection::Longitudinal,
-    };
     Ok(SweepSpec {
         direction,
         from: 0.0,

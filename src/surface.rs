@@ -82,7 +82,7 @@
 //! ```
 
 use crate::elliptic::carlson_rd;
-use crate::error::{check_closed, out_of_range, InputError};
+use crate::error::{out_of_range, InputError};
 use crate::fmath::Libm;
 use crate::hertz::ContactEllipse;
 use crate::limits;
@@ -95,8 +95,6 @@ use std::f64::consts::PI;
 /// the seed cites it).
 pub const STRESS_CRITERION: f64 = 1.6e9;
 
-/// Allowed range of the signed friction coefficient in words.
-pub const FRICTION_RANGE: &str = "-2 <= friction <= 2 (signed: > 0 pulls the rail towards +x)";
 /// Allowed range of the position x in words.
 pub const X_RANGE: &str = "finite x [m]";
 /// Allowed range of the number of profile points in words.
@@ -176,8 +174,14 @@ fn validate(
 ) -> Result<Loaded, InputError> {
     let e = ContactEllipse::new(ellipse.a, ellipse.b)?;
     let n = limits::NORMAL_LOAD.check(normal_load)?;
-    let mu_max = limits::FRICTION.max;
-    let mu = check_closed("friction", friction, -mu_max, mu_max, FRICTION_RANGE)?;
+    // The signed traction coefficient: the friction range of the limits
+    // table, either sign (> 0 pulls the rail towards +x).
+    let signed = limits::Limit {
+        field: "friction",
+        min: -limits::FRICTION.max,
+        ..limits::FRICTION
+    };
+    let mu = signed.check(friction)?;
     let nu = limits::POISSON_RATIO.check(nu)?;
     Ok(Loaded {
         a: e.a,

@@ -140,8 +140,9 @@ pub fn curve_value(direction: SweepDirection, fx: f64, fy: f64, t: f64, mu_n: f6
     v + 0.0
 }
 
-/// The range of a sweep's ends, as a [`Limit`] naming `field`.
-fn end_limit(direction: SweepDirection, field: &'static str) -> Limit {
+/// The range of a sweep's ends, as a [`Limit`] naming `field`: the
+/// creepage's own range, or +/-1000 for the factor of a combined sweep.
+pub fn end_limit(direction: SweepDirection, field: &'static str) -> Limit {
     let base = match direction {
         SweepDirection::Longitudinal => limits::LONGITUDINAL_CREEPAGE,
         SweepDirection::Lateral => limits::LATERAL_CREEPAGE,

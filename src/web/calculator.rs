@@ -332,13 +332,8 @@ impl Calculator {
         let problem = parsed.resolve().map_err(err)?;
         let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
         let report = problem.evaluate_with(&mut self.map_solver).map_err(err)?;
-        let direction = match spec.direction {
-            SweepDirection::Longitudinal => "longitudinal",
-            SweepDirection::Lateral => "lateral",
-            SweepDirection::Spin => "spin",
-            SweepDirection::Combined => "combined",
-        };
-        let (axis, factor) = page::sweep_axis(direction).ok_or_else(|| other_error("axis"))?;
+        let direction = page::key_of(&spec.direction);
+        let (axis, factor) = page::sweep_axis(&direction).ok_or_else(|| other_error("axis"))?;
         let x = match spec.direction {
             SweepDirection::Longitudinal => problem.creepage().longitudinal,
             SweepDirection::Lateral => problem.creepage().lateral,
