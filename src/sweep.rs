@@ -2,12 +2,13 @@
 //! the page's chart and the CLI's `sweep` (CSV).
 
 use crate::case::{Case, Problem};
+use crate::contact::Contact;
 use crate::creepage::Creepage;
 use crate::error::InputError;
-use crate::fastrip::FastripSolver;
-use crate::fastsim::{fastsim_curve, FastsimSolver};
+use crate::fastrip::{FastripOptions, FastripSolver};
+use crate::fastsim::{fastsim_curve, FastsimOptions, FastsimSolver};
 use crate::fmath::Libm;
-use crate::laws::creep_force_law;
+use crate::laws::{creep_force_law, LawParams};
 use crate::limits::{self, Limit};
 use crate::linear::creep_force_linear;
 use crate::map::GridMethod;
@@ -269,13 +270,101 @@ pub fn curves(
     spec: &SweepSpec,
     solver: &mut FastsimSolver,
 ) -> Result<Curves, InputError> {
+    curves_cached(problem, spec, solver, &mut CurveCache::default())
+}
+
+/// What the curves are computed from. Each model's curve depends on a
+/// part of it only: every one on the contact and the sweep, a combined
+/// sweep's on the case's creepage too (a pure sweep sets the other two
+/// creepages to zero), a law's on the rolling speed and the law
+/// constants, FASTSIM's on its grid, FaStrip's on its options.
+#[derive(Debug, Clone, PartialEq)]
+struct CurveInputs {
+    contact: Contact,
+    spec: SweepSpec,
+    base: Option<Creepage>,
+    speed: f64,
+    laws: LawParams,
+    fastsim: FastsimOptions,
+    fastrip: Option<FastripOptions>,
+}
+
+impl CurveInputs {
+    fn of(problem: &Problem, spec: &SweepSpec) -> Self {
+        CurveInputs {
+            contact: *problem.contact(),
+            spec: *spec,
+            base: (spec.direction == SweepDirection::Combined).then(|| *problem.creepage()),
+            speed: problem.speed(),
+            laws: *problem.laws(),
+            fastsim: *problem.fastsim(),
+            fastrip: problem.fastrip().copied(),
+        }
+    }
+
+    /// Whether model `kind`'s curve for `self` is the one for `other`.
+    fn same_for(&self, other: &CurveInputs, kind: ModelKind) -> bool {
+        let common =
+            self.contact == other.contact && self.spec == other.spec && self.base == other.base;
+        common
+            && match kind {
+                ModelKind::Linear | ModelKind::Exact => true,
+                ModelKind::Law(_) => self.speed == other.speed && self.laws == other.laws,
+                ModelKind::Fastsim => self.fastsim == other.fastsim,
+                ModelKind::Fastrip => self.fastrip == other.fastrip,
+            }
+    }
+}
+
+/// The last curves and what they were computed from, so that a model's
+/// curve whose inputs did not change is taken over instead of computed
+/// again (the page's update: a creepage slider leaves every curve of a
+/// pure sweep as it was, a FASTSIM grid change every curve but FASTSIM's).
+/// The curves are the ones [`curves`] computes, bit for bit.
+#[derive(Debug, Default)]
+pub struct CurveCache {
+    last: Option<(CurveInputs, Curves)>,
+    reused: usize,
+}
+
+impl CurveCache {
+    /// How many curves the last call took over unchanged.
+    pub fn reused(&self) -> usize {
+        self.reused
+    }
+}
+
+/// As [`curves`], taking over from `cache` every curve whose inputs did
+/// not change since the call that filled it.
+///
+/// # Errors
+/// [`check_sweep`]'s.
+pub fn curves_cached(
+    problem: &Problem,
+    spec: &SweepSpec,
+    solver: &mut FastsimSolver,
+    cache: &mut CurveCache,
+) -> Result<Curves, InputError> {
     let base = problem.creepage();
     check_sweep(spec, base)?;
     let contact = problem.contact();
+    let inputs = CurveInputs::of(problem, spec);
     let x = sweep_values(spec);
     let mu_n = contact.mu_n();
+    let mut reused = 0;
     let mut series = Vec::with_capacity(model::MODELS.len());
     for m in &model::MODELS {
+        let kept = cache.last.as_ref().and_then(|(was, curves)| {
+            inputs
+                .same_for(was, m.kind)
+                .then(|| curves.series.iter().find(|s| s.name == m.key))
+                .flatten()
+        });
+        if let Some(s) = kept {
+            reused += 1;
+            series.push(s.clone());
+            continue;
+        }
         let values = match m.kind {
             ModelKind::Linear => x
                 .iter()
@@ -330,11 +419,14 @@ pub fn curves(
             values,
         });
     }
-    Ok(Curves {
+    let curves = Curves {
         direction: spec.direction,
         x,
         series,
-    })
+    };
+    cache.last = Some((inputs, curves.clone()));
+    cache.reused = reused;
+    Ok(curves)
 }
 
 #[cfg(test)]
@@ -350,6 +442,80 @@ mod tests {
                 "creepage": {"longitudinal": 0.001, "lateral": 0.0005}}"#,
         )
         .unwrap()
+    }
+
+    /// The cache hands back exactly what a fresh computation gives, and
+    /// takes over just the curves whose inputs did not change.
+    #[test]
+    fn cached_curves_are_the_fresh_ones_and_reuse_only_unchanged_inputs() {
+        let pure = SweepSpec {
+            direction: SweepDirection::Longitudinal,
+            from: 0.0,
+            to: 0.01,
+            points: 21,
+        };
+        let combined = SweepSpec {
+            direction: SweepDirection::Combined,
+            from: 0.0,
+            to: 3.0,
+            points: 21,
+        };
+        let with = |edit: &dyn Fn(&mut Case)| {
+            let mut c = case();
+            edit(&mut c);
+            c.resolve().unwrap()
+        };
+        let n = crate::laws::ALL_LAWS.len() + 2;
+        let laws = crate::laws::ALL_LAWS.len();
+        // (problem, sweep, curves taken over from the call before)
+        let steps: Vec<(Problem, SweepSpec, usize)> = vec![
+            (with(&|_| {}), pure, 0),
+            // A pure sweep does not see the case's creepage.
+            (with(&|c| c.creepage.longitudinal = 0.004), pure, n),
+            (with(&|c| c.creepage.spin = 0.2), pure, n),
+            // A finer FASTSIM grid: every curve but FASTSIM's.
+            (
+                with(&|c| {
+                    c.creepage.spin = 0.2;
+                    c.fastsim = FastsimOptions {
+                        nx: 30,
+                        ny: 30,
+                        ..FastsimOptions::default()
+                    }
+                }),
+                pure,
+                n - 1,
+            ),
+            // The load changes the contact: nothing is taken over.
+            (with(&|c| c.normal_load = 8e4), pure, 0),
+            // The speed: every curve but the laws'.
+            (
+                with(&|c| {
+                    c.normal_load = 8e4;
+                    c.speed = 30.0
+                }),
+                pure,
+                n - laws,
+            ),
+            // Another sweep, then a combined sweep's creepage.
+            (with(&|c| c.normal_load = 8e4), combined, 0),
+            (
+                with(&|c| {
+                    c.normal_load = 8e4;
+                    c.creepage.lateral = 0.001
+                }),
+                combined,
+                0,
+            ),
+        ];
+        let mut cache = CurveCache::default();
+        let mut cached_solver = FastsimSolver::new();
+        for (k, (problem, spec, reused)) in steps.iter().enumerate() {
+            let cached = curves_cached(problem, spec, &mut cached_solver, &mut cache).unwrap();
+            let fresh = curves(problem, spec, &mut FastsimSolver::new()).unwrap();
+            assert_eq!(cached, fresh, "step {k}");
+            assert_eq!(cache.reused(), *reused, "step {k}");
+        }
     }
 
     #[test]

@@ -60,6 +60,51 @@ fn js_failure(e: JsValue) -> DrawingErrorKind<BackendError> {
     ))
 }
 
+thread_local! {
+    /// The scratch canvas of the last image and its 2d context, kept
+    /// between paints: making a canvas and its context costs more than
+    /// the image itself.
+    static SCRATCH: std::cell::RefCell<Option<(HtmlCanvasElement, CanvasRenderingContext2d)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// The scratch canvas, `size` pixels large (a canvas of another size is
+/// resized, which clears it; `putImageData` then writes every pixel).
+fn scratch_canvas(
+    size: (u32, u32),
+) -> Result<Option<(HtmlCanvasElement, CanvasRenderingContext2d)>, DrawingErrorKind<BackendError>> {
+    let kept = SCRATCH.with(|s| s.borrow().clone());
+    let (canvas, context) = match kept {
+        Some(pair) => pair,
+        None => {
+            let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+                return Ok(None);
+            };
+            let canvas: HtmlCanvasElement = document
+                .create_element("canvas")
+                .map_err(js_failure)?
+                .dyn_into()
+                .map_err(|_| js_failure(JsValue::from_str("canvas: no scratch canvas")))?;
+            let Some(context) = canvas
+                .get_context("2d")
+                .map_err(js_failure)?
+                .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+            else {
+                return Ok(None);
+            };
+            SCRATCH.with(|s| *s.borrow_mut() = Some((canvas.clone(), context.clone())));
+            (canvas, context)
+        }
+    };
+    if canvas.width() != size.0 {
+        canvas.set_width(size.0);
+    }
+    if canvas.height() != size.1 {
+        canvas.set_height(size.1);
+    }
+    Ok(Some((canvas, context)))
+}
+
 /// On a canvas the image goes through a scratch canvas and `drawImage`,
 /// so that its transparent pixels leave what is under them (a bare
 /// `putImageData` would overwrite them).
@@ -73,21 +118,7 @@ impl CellRaster for PageBackend<'_> {
         let PageBackend::Canvas(_, context) = self else {
             return Ok(false);
         };
-        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
-            return Ok(false);
-        };
-        let scratch: HtmlCanvasElement = document
-            .create_element("canvas")
-            .map_err(js_failure)?
-            .dyn_into()
-            .map_err(|_| js_failure(JsValue::from_str("canvas: no scratch canvas")))?;
-        scratch.set_width(size.0);
-        scratch.set_height(size.1);
-        let Some(scratch_context) = scratch
-            .get_context("2d")
-            .map_err(js_failure)?
-            .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-        else {
+        let Some((scratch, scratch_context)) = scratch_canvas(size)? else {
             return Ok(false);
         };
         let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), size.0, size.1)

@@ -30,7 +30,7 @@ use crate::plot::style::{series_colour, Palette};
 use crate::plot::temperature::draw_temperature_map;
 use crate::plot::ChartFrame;
 use crate::subsurface::{DepthSlice, Measure, SlicePlane};
-use crate::sweep::{curve_value, curves, Curves, SweepDirection, SweepSpec};
+use crate::sweep::{curve_value, curves_cached, CurveCache, Curves, SweepDirection, SweepSpec};
 use crate::temperature::TemperatureField;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -100,6 +100,8 @@ pub struct Calculator {
     /// `fastrip` section.
     fastrip_solver: FastripSolver,
     curve_solver: FastsimSolver,
+    /// The last curves, for the models whose inputs did not change.
+    curve_cache: CurveCache,
     state: Option<State>,
     exact_map: Option<ElementMap>,
     exact_result: Option<ExactReport>,
@@ -269,6 +271,7 @@ impl Calculator {
             map_solver: FastsimSolver::new(),
             fastrip_solver: FastripSolver::new(),
             curve_solver: FastsimSolver::new(),
+            curve_cache: CurveCache::default(),
             state: None,
             exact_map: None,
             exact_result: None,
@@ -517,7 +520,13 @@ impl Calculator {
         let subsurface = problem.subsurface().copied().unwrap_or_default();
         let problem = problem.without_subsurface();
         self.wheel_rail.at = at;
-        let curves = curves(&problem, &spec, &mut self.curve_solver).map_err(err)?;
+        let curves = curves_cached(
+            &problem,
+            &spec,
+            &mut self.curve_solver,
+            &mut self.curve_cache,
+        )
+        .map_err(err)?;
         let report = problem
             .evaluate_in(&mut self.map_solver, &mut self.fastrip_solver)
             .map_err(err)?;
