@@ -454,8 +454,8 @@ impl FastsimSolver {
             &self.col_shape2[..nx],
         );
         s.first(t[0], shape[0], shape2[0], sink);
-        for (i, ((&t, &sh), &sh2)) in t.iter().zip(shape).zip(shape2).enumerate().skip(1) {
-            s.step(i, t, sh, sh2, sink);
+        for i in 1..nx {
+            s.step(i, t[i], shape[i], shape2[i], sink);
         }
         s.finish(t[t.len() - 1], &m.l, self.dy)
     }
@@ -479,7 +479,11 @@ impl FastsimSolver {
         for q in s.iter_mut() {
             q.first(t[0], shape[0], shape2[0], &mut NoSink);
         }
-        for (i, ((&t, &sh), &sh2)) in t.iter().zip(shape).zip(shape2).enumerate().skip(1) {
+        // An index loop, not zipped iterators: the size-optimised build
+        // (the page's module) calls the iterator adapters' `next` once per
+        // column instead of inlining it.
+        for i in 1..nx {
+            let (t, sh, sh2) = (t[i], shape[i], shape2[i]);
             for q in s.iter_mut() {
                 q.step(i, t, sh, sh2, &mut NoSink);
             }
