@@ -90,21 +90,25 @@ test: setup
 # Benchmarks (never part of make test): criterion natively, then the
 # figures of issue 14 natively and in headless Chromium (the same code,
 # benches/figures/cases.rs; in the browser built as the page's module is,
-# WASM_BUILD_ENV), three
-# rounds alternating native and browser (the machine's load drifts), and
-# the table of both side by side with their goals (median of the rounds'
-# medians, ratio browser / native).
+# WASM_BUILD_ENV) and the page's and the CLI's (benches/page.mjs: update
+# per slider move, input to paint, cold first render, weight, FASTSIM
+# 1000 x 1000 in a CLI process), three rounds alternating them (the
+# machine's load drifts), and the tables with their goals (median of the
+# rounds' medians, ratio browser / native).
 BENCH_ROUNDS ?= 3
 bench: setup-wasm setup-browser
 	cargo bench --bench eval --bench fastsim --bench exact --bench geometry
 	@rm -rf target/figures && mkdir -p target/figures
 	$(WASM_BUILD_ENV) cargo test --release --target $(WASM_TARGET) --test web_timing --no-run
 	cargo bench --bench figures --no-run
+	$(MAKE) --no-print-directory pkg setup-node
+	cargo build --release --bin railcontact
 	@for r in $$(seq $(BENCH_ROUNDS)); do \
 	  echo "round $$r: native"; cargo bench -q --bench figures | tee target/figures/native-$$r.txt; \
 	  echo "round $$r: headless Chromium"; \
 	  $(WASM_BUILD_ENV) cargo test -q --release --target $(WASM_TARGET) --test web_timing -- --nocapture 2>&1 \
 	    | tee target/figures/wasm-$$r.txt | grep FIGURE; \
+	  echo "round $$r: the page and the CLI"; node benches/page.mjs | tee target/figures/page-$$r.txt; \
 	done
 	@echo "load: $$(cat /proc/loadavg) ($$(nproc) cores)"
 	python3 benches/figures/report.py target/figures

@@ -60,3 +60,42 @@ export async function openPage(browser, url, options = {}) {
   await page.waitForSelector("body[data-ready=true]", { timeout: 15000 });
   return { page, context, problems };
 }
+
+// Waits two animation frames: whatever an input started has been painted.
+export const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+// Drags the slider `id` with the pointer over `moves` frames and returns,
+// for each input event, the time from its dispatch and from its timestamp
+// to just after the frame that shows its update [ms].
+export async function dragLatency(page, id, moves) {
+  await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+  await page.evaluate((id) => {
+    window.__latency = [];
+    // Capture on the window: before the page's own listener (and its
+    // update) runs.
+    window.addEventListener("input", (ev) => {
+      if (ev.target.id !== id) return;
+      const dispatched = performance.now();
+      const stamp = ev.timeStamp;
+      requestAnimationFrame(() => {
+        const ch = new MessageChannel();
+        ch.port1.onmessage = () => {
+          const t = performance.now();
+          window.__latency.push({ fromDispatch: t - dispatched, fromStamp: t - stamp });
+        };
+        ch.port2.postMessage(0);
+      });
+    }, true);
+  }, id);
+  const box = await page.locator(`#${id}`).boundingBox();
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + 2, y);
+  await page.mouse.down();
+  for (let i = 1; i <= moves; i++) {
+    await page.mouse.move(box.x + 2 + 0.8 * (box.width - 4) * (i / moves), y);
+    await frames(page);
+  }
+  await page.mouse.up();
+  await frames(page);
+  return page.evaluate(() => window.__latency);
+}

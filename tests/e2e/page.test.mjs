@@ -9,7 +9,7 @@ import { readFile, writeFile, mkdtemp } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { startServer, launchBrowser, openPage } from "./harness.mjs";
+import { startServer, launchBrowser, openPage, frames, dragLatency } from "./harness.mjs";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const CLI = path.join(ROOT, "target/debug/railcontact");
@@ -91,7 +91,6 @@ test("every canvas is drawn, not blank", async () => {
 });
 
 const state = (page) => page.evaluate(() => window.railcontactState);
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 test("every input changes the outputs, through the case the core hands out", async () => {
   const { page, context, problems } = await openPage(browser, srv.url);
@@ -671,41 +670,6 @@ test("updates within one frame: median update time for slider moves (printed)", 
   await context.close();
 });
 
-// Drags the slider `id` with the pointer over `moves` frames and returns,
-// for each input event, the time from its dispatch and from its timestamp
-// to just after the frame that shows its update [ms].
-async function dragLatency(page, id, moves) {
-  await page.locator(`#${id}`).scrollIntoViewIfNeeded();
-  await page.evaluate((id) => {
-    window.__latency = [];
-    // Capture on the window: before the page's own listener (and its
-    // update) runs.
-    window.addEventListener("input", (ev) => {
-      if (ev.target.id !== id) return;
-      const dispatched = performance.now();
-      const stamp = ev.timeStamp;
-      requestAnimationFrame(() => {
-        const ch = new MessageChannel();
-        ch.port1.onmessage = () => {
-          const t = performance.now();
-          window.__latency.push({ fromDispatch: t - dispatched, fromStamp: t - stamp });
-        };
-        ch.port2.postMessage(0);
-      });
-    }, true);
-  }, id);
-  const box = await page.locator(`#${id}`).boundingBox();
-  const y = box.y + box.height / 2;
-  await page.mouse.move(box.x + 2, y);
-  await page.mouse.down();
-  for (let i = 1; i <= moves; i++) {
-    await page.mouse.move(box.x + 2 + 0.8 * (box.width - 4) * (i / moves), y);
-    await frames(page);
-  }
-  await page.mouse.up();
-  await frames(page);
-  return page.evaluate(() => window.__latency);
-}
 
 test("first complete render and page weight (printed)", async () => {
   const renders = [], inits = [], requests = [];
