@@ -1175,7 +1175,8 @@ function tellParentHeight() {
   }).observe(document.body);
 }
 
-if (embed) {
+function markEmbed() {
+  if (!embed) return;
   document.body.classList.add("embed");
   const panel = $(`panel-${embed.replace(/[^a-z]/g, "")}`) ?? $("panel-curves");
   panel.classList.add("embedded");
@@ -1183,8 +1184,17 @@ if (embed) {
   panel.prepend($("status"));
 }
 
-init().then(() => {
+// This script is loaded async: the module is compiled and instantiated
+// while the document is still being parsed, and the page is built once
+// both are done.
+const documentParsed = document.readyState === "loading"
+  ? new Promise((resolve) => document.addEventListener("DOMContentLoaded", resolve, { once: true }))
+  : Promise.resolve();
+const moduleReady = init();
+
+Promise.all([moduleReady, documentParsed]).then(() => {
   performance.mark("railcontact-init");
+  markEmbed();
   calc = new Calculator();
   inputs = JSON.parse(calc.inputs());
   models = JSON.parse(calc.models());
