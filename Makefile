@@ -90,23 +90,31 @@ test: setup
 # Benchmarks (never part of make test): criterion natively, then the
 # figures of issue 14 natively and in headless Chromium (the same code,
 # benches/figures/cases.rs; in the browser built as the page's module is,
-# WASM_BUILD_ENV) and the page's and the CLI's (benches/page.mjs: update
+# WASM_BENCH_ENV) and the page's and the CLI's (benches/page.mjs: update
 # per slider move, input to paint, cold first render, weight, FASTSIM
 # 1000 x 1000 in a CLI process), three rounds alternating them (the
 # machine's load drifts), and the tables with their goals (median of the
 # rounds' medians, ratio browser / native).
+# `make bench SKIP_CRITERION=1` leaves the criterion benchmarks out.
 BENCH_ROUNDS ?= 3
+# The browser figures are built as the page's module is, but for
+# panic=abort, which a test ignores: with it cargo built the library twice
+# into the same file names (cargo's "output filename collision") and rustc
+# failed now and then to load a dependency's bitcode. Their own target
+# folder keeps the page's build out of their way.
+WASM_BENCH_ENV := CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 \
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=z CARGO_TARGET_DIR=target/bench-wasm
 bench: setup-wasm setup-browser
-	cargo bench --bench eval --bench fastsim --bench exact --bench geometry
+	$(if $(SKIP_CRITERION),,cargo bench --bench eval --bench fastsim --bench exact --bench geometry)
 	@rm -rf target/figures && mkdir -p target/figures
-	$(WASM_BUILD_ENV) cargo test --release --target $(WASM_TARGET) --test web_timing --no-run
+	$(WASM_BENCH_ENV) cargo test --release --target $(WASM_TARGET) --test web_timing --no-run
 	cargo bench --bench figures --no-run
 	$(MAKE) --no-print-directory pkg setup-node
 	cargo build --release --bin railcontact
 	@for r in $$(seq $(BENCH_ROUNDS)); do \
 	  echo "round $$r: native"; cargo bench -q --bench figures | tee target/figures/native-$$r.txt; \
 	  echo "round $$r: headless Chromium"; \
-	  $(WASM_BUILD_ENV) cargo test -q --release --target $(WASM_TARGET) --test web_timing -- --nocapture 2>&1 \
+	  $(WASM_BENCH_ENV) cargo test --release --target $(WASM_TARGET) --test web_timing -- --nocapture 2>&1 \
 	    | tee target/figures/wasm-$$r.txt | grep FIGURE; \
 	  echo "round $$r: the page and the CLI"; node benches/page.mjs | tee target/figures/page-$$r.txt; \
 	done
