@@ -261,28 +261,34 @@ impl StripMarch {
     }
 
     /// Element i >= 1: a full step dx from the previous centre. No
-    /// division and no square root unless the element slips.
+    /// division and no square root unless the element slips, and all the
+    /// work of a slipping element in one branch: the size-optimised wasm
+    /// build (the page's module) does not merge a second test of the same
+    /// condition, and took 20 % longer per element with it (interleaved in
+    /// one headless Chromium, 100 x 100 and 1000 x 1000; natively no
+    /// change). The results are the same to the bit.
     #[inline(always)]
     fn step<S: StripSink>(&mut self, i: usize, t: f64, shape: f64, shape2: f64, sink: &mut S) {
-        let (px, py, sx, sy, slipping) = element(
-            self.prev.0 + self.dpx,
-            self.prev.1 + (self.c0 + self.c1 * t),
-            self.bmu * shape,
-            self.bmu2 * shape2,
-            self.lxs,
-            self.lys,
-        );
+        let (qx, qy) = self.prev;
+        let tx = qx + self.dpx;
+        let ty = qy + (self.c0 + self.c1 * t);
+        let t2 = tx * tx + ty * ty;
+        let (px, py) = if t2 > self.bmu2 * shape2 {
+            let k = self.bmu * shape / t2.sqrt();
+            let (px, py) = (k * tx, k * ty);
+            let (sx, sy) = (self.lxs * (px - tx), self.lys * (py - ty));
+            self.n_slip += 1;
+            self.sum_pow -= (px + qx) * sx + (py + qy) * sy;
+            self.emit(sink, i, self.aj * t, (px, py, sx, sy, true));
+            (px, py)
+        } else {
+            self.emit(sink, i, self.aj * t, (tx, ty, 0.0, 0.0, false));
+            (tx, ty)
+        };
         self.sum_px += px;
         self.sum_py += py;
         self.sum_tpy += t * py;
-        self.n_slip += slipping as u32;
-        // -((p_prev + p) . s): twice the step-mean traction times the slip
-        // (zero in adhesion, where s = 0).
-        if slipping {
-            self.sum_pow -= (px + self.prev.0) * sx + (py + self.prev.1) * sy;
-        }
         self.prev = (px, py);
-        self.emit(sink, i, self.aj * t, (px, py, sx, sy, slipping));
     }
 
     /// Hands the element to the sink (without its pressure, which only a
