@@ -1,5 +1,6 @@
 //! One full `eval` (contact, Kalker, linear theory, every law, power,
-//! stress; no FASTSIM) natively. Target: under 20 microseconds.
+//! stress, and FASTSIM on its default 50 x 50 grid, which every report
+//! holds) natively. Target: under 20 microseconds.
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use railcontact::case::parse_case;
 
@@ -11,7 +12,7 @@ fn bench_eval(c: &mut Criterion) {
             "creepage": {"longitudinal": 0.001, "lateral": 0.0005, "spin": 0.2}}"#,
     )
     .unwrap();
-    c.bench_function("eval (every law, no FASTSIM)", |b| {
+    c.bench_function("eval (every law, FASTSIM 50x50)", |b| {
         b.iter(|| black_box(&case).evaluate().unwrap())
     });
 }
