@@ -10,8 +10,10 @@
 // - input_to_paint (median and p90 [ms]): the load slider dragged with the
 //   pointer, from the input event to the end of the frame that shows it.
 // - first_render (median of 5 fresh browser contexts [ms]): until every
-//   canvas is drawn (the page's `railcontact-ready` mark), and when the
-//   module is instantiated.
+//   canvas is drawn (the page's `railcontact-ready` mark), when the
+//   module is instantiated and the document parsed (`railcontact-init`)
+//   and when the form is built (`railcontact-form`, before the first
+//   update).
 // - page_weight [KiB]: gzip -9 of every file the page loads.
 // - cli_fastsim_1000 [ns per element]: the marginal cost of FASTSIM
 //   1000 x 1000 in a whole `railcontact eval` process, over a 10 x 10
@@ -32,16 +34,18 @@ const figure = (key, value) => console.log(`FIGURE ${key} ${value.toFixed(3)}`);
 const srv = await startServer();
 const browser = await launchBrowser();
 try {
-  const renders = [], inits = [];
+  const renders = [], inits = [], forms = [];
   for (let i = 0; i < 5; i++) {
     const { page, context } = await openPage(browser, srv.url);
-    const [init, ready] = await page.evaluate(() => ["railcontact-init", "railcontact-ready"].map((n) => performance.getEntriesByName(n)[0].startTime));
+    const [init, form, ready] = await page.evaluate(() => ["railcontact-init", "railcontact-form", "railcontact-ready"].map((n) => performance.getEntriesByName(n)[0].startTime));
     inits.push(init);
+    forms.push(form);
     renders.push(ready);
     await context.close();
   }
   figure("first_render", median(renders));
   figure("first_render_instantiated", median(inits));
+  figure("first_render_form_built", median(forms));
 
   const { page, context } = await openPage(browser, srv.url);
   for (const [key, id, value] of [["page_update_xi", "range-xi", (i) => 0.2 + 0.25 * i], ["page_update_load", "range-load", (i) => 60 + 2 * i]]) {

@@ -1247,6 +1247,9 @@ Promise.all([moduleReady, documentParsed]).then(() => {
   keyCursor($("temperature-canvas"), hoverTemperatureAt);
   // A rejected sweep range draws the preset's range meanwhile.
   if (!sweep) sweep = calc.sweepSpec(sweepDir, String(axes.find((a) => a.direction === sweepDir).default_max));
+  // The form is built; the first update paints every chart (marks for
+  // the timing of the first render: railcontact-init, -form, -ready).
+  performance.mark("railcontact-form");
   rendered = update(true);
   if (!rendered) {
     // The URL's case is valid value by value but not as a whole: the
