@@ -1272,7 +1272,9 @@ Promise.all([moduleReady, documentParsed]).then(() => {
   if (embed) tellParentHeight();
   document.body.dataset.ready = "true";
   performance.mark("railcontact-ready");
-}).catch((e) => {
+}).catch(async (e) => {
+  // A module that fails to load can do so before the status line is parsed.
+  await documentParsed;
   setStatus(`The calculator could not start: ${e?.message ?? e}`, true);
 });
 
