@@ -7,6 +7,7 @@ use super::style::Palette;
 use super::ChartFrame;
 use crate::map::ElementMap;
 use crate::model::model;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::{Drawable, PointCollection};
 use plotters::prelude::*;
@@ -47,6 +48,27 @@ impl CellRaster for SVGBackend<'_> {}
 pub(crate) struct Cells {
     pub(crate) origin: BackendCoord,
     pub(crate) rects: Vec<(BackendCoord, BackendCoord, RGBColor)>,
+}
+
+/// The pixel rectangle of an element centred at (x, y) of size dx by dy
+/// (all in m) on a chart in mm, as its top-left and bottom-right corners,
+/// with its colour: one entry of [`Cells::rects`].
+pub(crate) fn cell_rect<DB: DrawingBackend>(
+    chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    (x, y, dx, dy): (f64, f64, f64, f64),
+    colour: RGBColor,
+) -> (BackendCoord, BackendCoord, RGBColor) {
+    let (x, y) = (x * 1e3, y * 1e3);
+    let (hx, hy) = (0.5 * dx * 1e3, 0.5 * dy * 1e3);
+    let (p, q) = (
+        chart.backend_coord(&(x - hx, y - hy)),
+        chart.backend_coord(&(x + hx, y + hy)),
+    );
+    (
+        (p.0.min(q.0), p.1.min(q.1)),
+        (p.0.max(q.0), p.1.max(q.1)),
+        colour,
+    )
 }
 
 impl<'a> PointCollection<'a, BackendCoord> for &'a Cells {
@@ -253,20 +275,14 @@ pub fn draw_slip_map_with<DB: CellRaster>(
     let bound = map.friction * map.peak_pressure;
     let rects = (0..map.x.len())
         .map(|k| {
-            let (x, y) = (map.x[k] * 1e3, map.y[k] * 1e3);
-            let (hx, hy) = (0.5 * map.dx[k] * 1e3, 0.5 * map.dy[k] * 1e3);
             let ratio = if bound > 0.0 {
                 map.px[k].hypot(map.py[k]) / bound
             } else {
                 0.0
             };
-            let (p, q) = (
-                chart.backend_coord(&(x - hx, y - hy)),
-                chart.backend_coord(&(x + hx, y + hy)),
-            );
-            (
-                (p.0.min(q.0), p.1.min(q.1)),
-                (p.0.max(q.0), p.1.max(q.1)),
+            cell_rect(
+                &chart,
+                (map.x[k], map.y[k], map.dx[k], map.dy[k]),
                 element_colour(palette, map.slip[k] != 0, ratio),
             )
         })

@@ -4,7 +4,7 @@
 
 use super::axes::{anchored_text, draw_axes, draw_colour_bar, nice_ticks, tick_label};
 use super::depth::sequential_colour;
-use super::slipmap::{CellRaster, Cells};
+use super::slipmap::{cell_rect, CellRaster, Cells};
 use super::style::Palette;
 use super::ChartFrame;
 use crate::temperature::TemperatureField;
@@ -69,15 +69,9 @@ pub fn draw_temperature_map<DB: CellRaster>(
     };
     let rects = (0..field.x.len())
         .map(|k| {
-            let (x, y) = (field.x[k] * 1e3, field.y[k] * 1e3);
-            let (hx, hy) = (0.5 * field.dx[k] * 1e3, 0.5 * field.dy[k] * 1e3);
-            let (p, q) = (
-                chart.backend_coord(&(x - hx, y - hy)),
-                chart.backend_coord(&(x + hx, y + hy)),
-            );
-            (
-                (p.0.min(q.0), p.1.min(q.1)),
-                (p.0.max(q.0), p.1.max(q.1)),
+            cell_rect(
+                &chart,
+                (field.x[k], field.y[k], field.dx[k], field.dy[k]),
                 sequential_colour(field.rise[k] / hot),
             )
         })
