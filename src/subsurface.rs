@@ -436,6 +436,19 @@ impl Stress {
         self.syz += k * s.syz;
     }
 
+    /// The stress with components k c (c in the order sxx, syy, szz,
+    /// sxy, sxz, syz; its first six entries).
+    pub(crate) fn from_scaled(k: f64, c: &[f64]) -> Stress {
+        Stress {
+            sxx: k * c[0],
+            syy: k * c[1],
+            szz: k * c[2],
+            sxy: k * c[3],
+            sxz: k * c[4],
+            syz: k * c[5],
+        }
+    }
+
     fn scaled(&self, k: f64) -> Stress {
         let mut s = Stress::default();
         s.add_scaled(k, self);

@@ -206,22 +206,8 @@ impl PointContactField {
             let scale = 1.0 / (2.0 * PI);
             for (k, a) in acc.iter().enumerate() {
                 let at = iz * nyp * nxp + k;
-                p[at] = Stress {
-                    sxx: scale * a[0],
-                    syy: scale * a[1],
-                    szz: scale * a[2],
-                    sxy: scale * a[3],
-                    sxz: scale * a[4],
-                    syz: scale * a[5],
-                };
-                q[at] = Stress {
-                    sxx: scale * a[6],
-                    syy: scale * a[7],
-                    szz: scale * a[8],
-                    sxy: scale * a[9],
-                    sxz: scale * a[10],
-                    syz: scale * a[11],
-                };
+                p[at] = Stress::from_scaled(scale, &a[..6]);
+                q[at] = Stress::from_scaled(scale, &a[6..]);
             }
         }
         let (line_x, line_p, line_q) = centre_line_surface(grid);
