@@ -86,6 +86,7 @@ use crate::error::{out_of_range, InputError};
 use crate::fmath::Libm;
 use crate::hertz::ContactEllipse;
 use crate::limits;
+use crate::shakedown::golden_min;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -487,31 +488,15 @@ pub fn max_normal_stress(
     }
     let (_, i, comp) = best;
     let f = |x: f64| pick(&stresses_elliptic(&l, x), comp).abs();
-    // Golden section on [x_{i-1}, x_{i+1}] clipped to the contact.
-    let (mut lo, mut hi) = (
+    // Golden section on [x_{i-1}, x_{i+1}] clipped to the contact, for the
+    // largest magnitude (the least of its negative).
+    let (lo, hi) = (
         (-l.a + step * (i as f64 - 1.0)).max(-l.a),
         (-l.a + step * (i as f64 + 1.0)).min(l.a),
     );
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    while hi - lo > 1e-9 * l.a {
-        if f1 >= f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - g * (hi - lo);
-            f1 = f(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + g * (hi - lo);
-            f2 = f(x2);
-        }
-    }
-    // The best of the refined point and the bracket ends (an edge maximum).
-    let mut x_best = 0.5 * (lo + hi);
+    let (mut x_best, _) = golden_min(lo, hi, 1e-9 * l.a, |x| -f(x));
+    // The best of the refined point, the bracket's ends (an edge maximum)
+    // and the grid point.
     for xc in [lo, hi, -l.a + step * i as f64] {
         if f(xc) > f(x_best) {
             x_best = xc;

@@ -102,6 +102,7 @@ pub mod line;
 pub mod point;
 mod table;
 
+pub(crate) use cycle::golden_min;
 pub use cycle::min_enclosing_ball;
 
 use crate::contact::Contact;
