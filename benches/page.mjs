@@ -19,12 +19,11 @@
 //   1000 x 1000 in a whole `railcontact eval` process, over a 10 x 10
 //   case, medians of 15 runs of each, interleaved.
 import { spawnSync } from "node:child_process";
-import { gzipSync } from "node:zlib";
-import { readFileSync, writeFileSync, mkdtempSync } from "node:fs";
+import { writeFileSync, mkdtempSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { startServer, launchBrowser, openPage, frames, dragLatency, WWW } from "../tests/e2e/harness.mjs";
+import { startServer, launchBrowser, openPage, frames, dragLatency, pageWeight } from "../tests/e2e/harness.mjs";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
@@ -67,11 +66,7 @@ try {
   await srv.close();
 }
 
-let gz = 0;
-for (const f of ["index.html", "app.js", "exact-worker.js", "depth-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"]) {
-  gz += gzipSync(readFileSync(path.join(WWW, f)), { level: 9 }).length;
-}
-figure("page_weight", gz / 1024);
+figure("page_weight", pageWeight() / 1024);
 
 // The CLI: the partial-slip case of benches/figures/cases.rs on two grids.
 const dir = mkdtempSync(path.join(tmpdir(), "railcontact-bench-"));

@@ -2,6 +2,8 @@
 // loopback port (with the page's Content-Security-Policy as a header), and
 // Debian's headless Chromium driven by playwright-core.
 import http from "node:http";
+import { gzipSync } from "node:zlib";
+import { readFileSync } from "node:fs";
 import { readFile } from "node:fs/promises";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -98,4 +100,11 @@ export async function dragLatency(page, id, moves) {
   await page.mouse.up();
   await frames(page);
   return page.evaluate(() => window.__latency);
+}
+
+// What the page loads, gzip -9, in bytes: HTML, JS, the workers, CSS and
+// the module (the page's weight as the tests and `make bench` print it).
+export function pageWeight(root = WWW) {
+  const files = ["index.html", "app.js", "exact-worker.js", "depth-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"];
+  return files.reduce((sum, f) => sum + gzipSync(readFileSync(path.join(root, f)), { level: 9 }).length, 0);
 }

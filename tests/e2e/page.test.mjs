@@ -3,13 +3,12 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync, spawnSync } from "node:child_process";
-import { gzipSync } from "node:zlib";
 import { loadavg, cpus } from "node:os";
 import { readFile, writeFile, mkdtemp } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { startServer, launchBrowser, openPage, frames, dragLatency } from "./harness.mjs";
+import { startServer, launchBrowser, openPage, frames, dragLatency, pageWeight } from "./harness.mjs";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 const CLI = path.join(ROOT, "target/debug/railcontact");
@@ -685,10 +684,7 @@ test("first complete render and page weight (printed)", async () => {
     await context.close();
   }
   for (const v of [renders, inits, requests]) v.sort((a, b) => a - b);
-  let gz = 0;
-  for (const f of ["index.html", "app.js", "exact-worker.js", "depth-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"]) {
-    gz += gzipSync(await readFile(path.join(ROOT, "www", f)), { level: 9 }).length;
-  }
+  const gz = pageWeight();
   console.log(`# first complete render: median ${renders[2].toFixed(0)} ms of 5 loads (module requested at ${requests[2].toFixed(0)} ms, instantiated at ${inits[2].toFixed(0)} ms); page weight ${(gz / 1024).toFixed(1)} KiB gzip (HTML, JS, workers, CSS, wasm)`);
   assert.ok(gz > 0);
 });
