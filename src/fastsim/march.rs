@@ -17,6 +17,8 @@ use crate::map::{ElementMap, GridMethod};
 use std::cell::{OnceCell, RefCell};
 use std::f64::consts::PI;
 
+mod simd;
+
 /// What the geometry tables were built for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct GeometryKey {
@@ -466,36 +468,32 @@ impl FastsimSolver {
         s.finish(t[t.len() - 1], &m.l, self.dy)
     }
 
-    /// Marches strips j..j + 4 together, dropping the elements: the
+    /// Marches strips j..j + 2P together, dropping the elements: the
     /// latency of one strip's saturation (a square root and a division on
-    /// the chain from element to element) overlaps the others' work.
-    /// Measured in one process, interleaved, partial-slip reference case:
-    /// 2.43 against 2.97 ns per element for two at a time on 1000 x 1000,
-    /// 2.81 against 3.18 on 100 x 100 (the march with per-element arrays
-    /// had found four slower than two: its state did not fit the
-    /// registers).
-    fn march_four(&self, j: usize, m: &MarchInput) -> [StripTotals; 4] {
-        let mut s = [0, 1, 2, 3].map(|k| StripMarch::new(self, j + k, m));
+    /// the chain from element to element) overlaps the others' work, and
+    /// on WebAssembly and x86-64 two strips share each instruction
+    /// ([`simd`]). Measured in one process, interleaved, partial-slip
+    /// reference case, 1000 x 1000 (100 x 100), ns per element: the scalar
+    /// four-strip march 2.87 (3.23) natively, 3.4 to 5.0 (4.1 to 5.9) in
+    /// headless Chromium; eight strips in lane pairs 1.92 (3.10) natively,
+    /// 2.1 to 2.4 (2.8 to 3.4) in Chromium. Four strips in lane pairs
+    /// were as fast natively and 10 % slower in Chromium; two strips, one
+    /// pair, a third slower (one saturation chain in flight).
+    fn march_block<const P: usize>(&self, j: usize, m: &MarchInput) -> [[StripTotals; 2]; P] {
+        let mut s: [[StripMarch; 2]; P] =
+            std::array::from_fn(|k| [0, 1].map(|l| StripMarch::new(self, j + 2 * k + l, m)));
         let nx = self.nx;
         let (t, shape, shape2) = (
             &self.col_t[..nx],
             &self.col_shape[..nx],
             &self.col_shape2[..nx],
         );
-        for q in s.iter_mut() {
+        for q in s.iter_mut().flatten() {
             q.first(t[0], shape[0], shape2[0], &mut NoSink);
         }
-        // An index loop, not zipped iterators: the size-optimised build
-        // (the page's module) calls the iterator adapters' `next` once per
-        // column instead of inlining it.
-        for i in 1..nx {
-            let (t, sh, sh2) = (t[i], shape[i], shape2[i]);
-            for q in s.iter_mut() {
-                q.step(i, t, sh, sh2, &mut NoSink);
-            }
-        }
+        simd::march_columns(&mut s, t, shape, shape2);
         let last = t[t.len() - 1];
-        s.map(|q| q.finish(last, &m.l, self.dy))
+        s.map(|q| q.map(|q| q.finish(last, &m.l, self.dy)))
     }
 
     fn march(
@@ -527,16 +525,28 @@ impl FastsimSolver {
         let ny = self.strip_y.len();
         let mut totals = Totals::default();
         let mut j = 0;
-        while j + 3 < ny {
-            for s in &self.march_four(j, &m) {
+        // Eight strips at a time, then four and two, then one by one.
+        while j + 8 <= ny {
+            for s in self.march_block::<4>(j, &m).iter().flatten() {
+                totals.add(s);
+            }
+            j += 8;
+        }
+        if j + 4 <= ny {
+            for s in self.march_block::<2>(j, &m).iter().flatten() {
                 totals.add(s);
             }
             j += 4;
         }
-        // The last ny mod 4 strips one at a time.
-        while j < ny {
+        if j + 2 <= ny {
+            for s in self.march_block::<1>(j, &m).iter().flatten() {
+                totals.add(s);
+            }
+            j += 2;
+        }
+        // The last strip of an odd count.
+        if j < ny {
             totals.add(&self.march_one(j, &m, &mut NoSink));
-            j += 1;
         }
         let Totals {
             fx,

@@ -190,9 +190,11 @@
 //! tables are rebuilt only when the grid, ellipse, load or bound change,
 //! so a saturation curve ([`fastsim_curve`]) only marches. An adhering
 //! element costs no division and no square root (the adhesion test uses
-//! the squared bound from its own table); strips are marched four at a
+//! the squared bound from its own table); strips are marched eight at a
 //! time for instruction-level parallelism (a slipping element's square
-//! root and division lie on the chain from element to element).
+//! root and division lie on the chain from element to element), two per
+//! instruction in WebAssembly's SIMD and x86-64's SSE2, with the same
+//! bits as one at a time.
 //!
 //! Measured (release profile, partial-slip reference case, a 2-core
 //! machine shared with other jobs, load average 3.5 to 5.5, so the
@@ -648,9 +650,11 @@ mod tests {
     fn map_and_strip_march_reproduce_the_totals_of_the_solve() {
         let mut s = FastsimSolver::new();
         let c = contact_with(0.006, 0.004, 1e5, 0.3);
-        for (nx, ny) in [(31, 17), (40, 40), (1, 3)] {
+        // Strip counts that take every block of the solve's march (eight,
+        // four, two and one strips at a time; see `march_block`).
+        for (nx, ny) in [(31, 17), (40, 40), (1, 3), (12, 15), (9, 6), (5, 1)] {
             let r = s.solve(&c, &creep(1e-3, 5e-4, 0.3), &opts(nx, ny)).unwrap();
-            assert!(r.slip_fraction > 0.0 || nx == 1);
+            assert!(r.slip_fraction > 0.0 || nx == 1 || ny == 1);
             assert_eq!(s.strips(), ny);
             let (mut fx, mut fy, mut mz, mut pow, mut area) = (0.0, 0.0, 0.0, 0.0, 0.0);
             let mut count = 0;
@@ -681,6 +685,89 @@ mod tests {
             assert!((mfx - r.fx).abs() < 1e-12 * r.fx.abs(), "{mfx} {}", r.fx);
             assert!((slip - area).abs() < 1e-12 * area.max(1e-30));
             assert_eq!(m.slip_fraction, r.slip_fraction);
+        }
+    }
+
+    /// The solve marches blocks of strips two per instruction (SSE2
+    /// natively, SIMD in the browser); marched again one by one, element
+    /// by element, the strips give the solve's totals to the bit, in
+    /// adhesion, partial and full slip, for either bound and every block
+    /// size. (tests/web.rs checks the same in the browser.)
+    #[test]
+    fn lane_pair_march_is_the_strip_march_to_the_bit() {
+        let mut s = FastsimSolver::new();
+        let c = contact_with(0.006, 0.004, 1e5, 0.3);
+        let creepages = [
+            (0.0, 0.0, 0.0),
+            (1e-5, 0.0, 0.0),
+            (1e-3, 5e-4, 0.3),
+            (-2e-3, 1e-3, -1.5),
+            (0.0, 0.0, 4.0),
+            (5e-2, -5e-2, 3.0),
+        ];
+        for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+            for &(xi, eta, phi) in &creepages {
+                for (nx, ny) in [(20, 16), (13, 15), (8, 30), (2, 2)] {
+                    let o = FastsimOptions {
+                        bound,
+                        ..opts(nx, ny)
+                    };
+                    let r = s.solve(&c, &creep(xi, eta, phi), &o).unwrap();
+                    let (mut fx, mut fy, mut mz, mut pow, mut slipping) = (0.0, 0.0, 0.0, 0.0, 0);
+                    for j in 0..ny {
+                        let t = s.march_strip(j, &mut |_: usize, e: &StripElement| {
+                            slipping += e.slipping as usize;
+                        });
+                        (fx, fy, mz, pow) = (fx + t.fx, fy + t.fy, mz + t.mz, pow + t.power);
+                    }
+                    let at = format!("{bound:?} {xi} {eta} {phi} {nx}x{ny}");
+                    assert_eq!(
+                        [fx, fy, mz, pow].map(f64::to_bits),
+                        [r.fx, r.fy, r.mz, r.friction_power_per_speed].map(f64::to_bits),
+                        "{at}"
+                    );
+                    // The slipping elements, counted by the map's march.
+                    assert_eq!(
+                        s.map().slip.iter().map(|&v| v as usize).sum::<usize>(),
+                        slipping,
+                        "{at}"
+                    );
+                    let area: f64 = (0..s.map().len())
+                        .map(|k| s.map().slip[k] as f64 * s.map().dx[k] * s.map().dy[k])
+                        .sum();
+                    let total: f64 = (0..s.map().len())
+                        .map(|k| s.map().dx[k] * s.map().dy[k])
+                        .sum();
+                    assert!(
+                        (area / total - r.slip_fraction).abs() < 1e-12,
+                        "{at}: {} {}",
+                        area / total,
+                        r.slip_fraction
+                    );
+                }
+            }
+            let full = s
+                .solve(
+                    &c,
+                    &creep(5e-2, -5e-2, 3.0),
+                    &FastsimOptions {
+                        bound,
+                        ..opts(20, 16)
+                    },
+                )
+                .unwrap();
+            assert!(full.slip_fraction > 0.9);
+            let none = s
+                .solve(
+                    &c,
+                    &creep(0.0, 0.0, 0.0),
+                    &FastsimOptions {
+                        bound,
+                        ..opts(20, 16)
+                    },
+                )
+                .unwrap();
+            assert_eq!(none.slip_fraction, 0.0);
         }
     }
 
