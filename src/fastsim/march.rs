@@ -172,6 +172,7 @@ pub struct StripTotals {
 }
 
 /// The march along one strip, from the leading edge (Handbook eq. 4.33).
+#[derive(Clone, Copy, Default)]
 struct StripMarch {
     y: f64,
     /// Half-length a_j and peak traction bound mu p_j of the strip (and
@@ -468,20 +469,29 @@ impl FastsimSolver {
         s.finish(t[t.len() - 1], &m.l, self.dy)
     }
 
-    /// Marches strips j..j + 2P together, dropping the elements: the
-    /// latency of one strip's saturation (a square root and a division on
-    /// the chain from element to element) overlaps the others' work, and
-    /// on WebAssembly and x86-64 two strips share each instruction
-    /// ([`simd`]). Measured in one process, interleaved, partial-slip
-    /// reference case, 1000 x 1000 (100 x 100), ns per element: the scalar
-    /// four-strip march 2.87 (3.23) natively, 3.4 to 5.0 (4.1 to 5.9) in
-    /// headless Chromium; eight strips in lane pairs 1.92 (3.10) natively,
-    /// 2.1 to 2.4 (2.8 to 3.4) in Chromium. Four strips in lane pairs
-    /// were as fast natively and 10 % slower in Chromium; two strips, one
-    /// pair, a third slower (one saturation chain in flight).
-    fn march_block<const P: usize>(&self, j: usize, m: &MarchInput) -> [[StripTotals; 2]; P] {
-        let mut s: [[StripMarch; 2]; P] =
-            std::array::from_fn(|k| [0, 1].map(|l| StripMarch::new(self, j + 2 * k + l, m)));
+    /// Marches strips j..j + 2P together, dropping the elements and
+    /// adding each strip's totals to `totals` in strip order: the latency
+    /// of one strip's saturation (a square root and a division on the
+    /// chain from element to element) overlaps the others' work, and on
+    /// WebAssembly and x86-64 two strips share each instruction
+    /// ([`simd`]). Measured in one process, interleaved with the scalar
+    /// four-strip march this replaced, ns per element: partial-slip
+    /// reference case 1000 x 1000 2.74 -> 1.73 natively, 3.36 -> 2.14 in
+    /// headless Chromium; 100 x 100 3.02 -> 1.92 and 3.80 -> 2.78; a
+    /// 100-point saturation curve on 40 x 40, 0.82 -> 0.56 ms natively,
+    /// 1.1 -> 0.8 ms in Chromium. Four strips in lane pairs were as fast
+    /// natively and 10 % slower in Chromium; two strips, one pair, a third
+    /// slower (one saturation chain in flight). The block is filled in
+    /// place: built by `array::from_fn` and its totals returned by value,
+    /// it cost a call and a copy per strip, a third of the time on short
+    /// strips.
+    fn march_block<const P: usize>(&self, j: usize, m: &MarchInput, totals: &mut Totals) {
+        let mut s = [[StripMarch::default(); 2]; P];
+        for (k, pair) in s.iter_mut().enumerate() {
+            for (l, q) in pair.iter_mut().enumerate() {
+                *q = StripMarch::new(self, j + 2 * k + l, m);
+            }
+        }
         let nx = self.nx;
         let (t, shape, shape2) = (
             &self.col_t[..nx],
@@ -493,7 +503,9 @@ impl FastsimSolver {
         }
         simd::march_columns(&mut s, t, shape, shape2);
         let last = t[t.len() - 1];
-        s.map(|q| q.map(|q| q.finish(last, &m.l, self.dy)))
+        for q in s.iter().flatten() {
+            totals.add(&q.finish(last, &m.l, self.dy));
+        }
     }
 
     fn march(
@@ -527,21 +539,15 @@ impl FastsimSolver {
         let mut j = 0;
         // Eight strips at a time, then four and two, then one by one.
         while j + 8 <= ny {
-            for s in self.march_block::<4>(j, &m).iter().flatten() {
-                totals.add(s);
-            }
+            self.march_block::<4>(j, &m, &mut totals);
             j += 8;
         }
         if j + 4 <= ny {
-            for s in self.march_block::<2>(j, &m).iter().flatten() {
-                totals.add(s);
-            }
+            self.march_block::<2>(j, &m, &mut totals);
             j += 4;
         }
         if j + 2 <= ny {
-            for s in self.march_block::<1>(j, &m).iter().flatten() {
-                totals.add(s);
-            }
+            self.march_block::<1>(j, &m, &mut totals);
             j += 2;
         }
         // The last strip of an odd count.
