@@ -197,15 +197,16 @@
 //! bits as one at a time.
 //!
 //! Measured (release profile, partial-slip reference case, a 2-core
-//! machine shared with other jobs, load average 3.5 to 5.5, so the
-//! numbers carry 20 to 30 % noise): criterion medians 33 us on 100 x 100
-//! (3.3 ns per element; 57 us with per-element arrays at the same load),
-//! 3.3 ms on 1000 x 1000 (3.3 ns), 1.02 ms for a 100-point saturation
-//! curve on 40 x 40 (6.4 ns: more elements slip). In one process,
-//! interleaved: 2.4 ns per element on 1000 x 1000. The whole CLI
-//! (`railcontact eval`, `fastsim` 1000 x 1000): 6 ms and 14 MB resident,
-//! against 70 ms and 73 MB with the per-element arrays (medians of 15
-//! interleaved runs; marginal cost over a 10 x 10 case 4 ns per element).
+//! machine shared with other jobs, so the numbers carry 20 to 30 %
+//! noise): criterion medians at load 1.3, with the strips in lane pairs,
+//! 19.6 us on 100 x 100 (2.0 ns per element), 1.74 ms on 1000 x 1000
+//! (1.7 ns), 0.56 ms for a 100-point saturation curve on 40 x 40 (3.5
+//! ns: more elements slip); before the lane pairs, at load 3.5 to 5.5,
+//! 33 us, 3.3 ms and 1.02 ms (57 us on 100 x 100 with per-element
+//! arrays). The whole CLI (`railcontact eval`, `fastsim` 1000 x 1000)
+//! took 6 ms and 14 MB resident, against 70 ms and 73 MB with the
+//! per-element arrays (medians of 15 interleaved runs); `make bench`
+//! prints its marginal cost per element.
 //!
 //! The totals differ from the march with per-element arrays by the
 //! rounding of the reordered products only (at most 7e-16 relative to
