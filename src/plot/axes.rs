@@ -6,6 +6,7 @@
 //! which forces a layout per label. Nothing here measures text: labels are
 //! anchored (centre, right, ...) and the canvas or SVG aligns them.
 
+use super::slipmap::{CellRaster, Cells};
 use super::style::Palette;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -50,9 +51,12 @@ pub fn tick_label(v: f64, step: f64) -> String {
 /// A vertical colour bar in `area` from pixel row `top` to `bottom` (16
 /// px wide at x = 10 px): `colour(t)` at the fraction t of the way from
 /// the value `lo` (bottom) to `hi` (top), a tick and its label at each
-/// value of `ticks` (`label` writes it), `unit` above the bar.
+/// value of `ticks` (`label` writes it), `unit` above the bar. The bar's
+/// pixel rows are painted as one image where the backend can (one
+/// rectangle a row otherwise, as in SVG): a row at a time, a canvas took
+/// a fill style per row, hundreds of calls a paint.
 #[allow(clippy::too_many_arguments)]
-pub fn draw_colour_bar<DB: DrawingBackend>(
+pub fn draw_colour_bar<DB: CellRaster>(
     area: &DrawingArea<DB, Shift>,
     palette: &Palette,
     (top, bottom): (i32, i32),
@@ -65,13 +69,22 @@ pub fn draw_colour_bar<DB: DrawingBackend>(
     let px = |v: f64| palette.px(v);
     let (left, right) = (px(10.0) as i32, px(26.0) as i32);
     let steps = (bottom - top).max(1);
-    for k in 0..steps {
-        let t = 1.0 - (k as f64 + 0.5) / steps as f64;
-        area.draw(&Rectangle::new(
-            [(left, top + k), (right, top + k + 1)],
-            colour(t).filled(),
-        ))?;
-    }
+    // Cells are in the backend's pixels: the area's offset added.
+    let (x0, y0) = area.get_base_pixel();
+    let rects = (0..steps)
+        .map(|k| {
+            let t = 1.0 - (k as f64 + 0.5) / steps as f64;
+            (
+                (x0 + left, y0 + top + k),
+                (x0 + right, y0 + top + k + 1),
+                colour(t),
+            )
+        })
+        .collect();
+    area.draw(&Cells {
+        origin: (x0 + left, y0 + top),
+        rects,
+    })?;
     area.draw(&Rectangle::new(
         [(left, top), (right, bottom)],
         palette.foreground.stroke_width(px(1.0)),

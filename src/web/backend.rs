@@ -105,9 +105,9 @@ fn scratch_canvas(
     Ok(Some((canvas, context)))
 }
 
-/// On a canvas the image goes through a scratch canvas and `drawImage`,
-/// so that its transparent pixels leave what is under them (a bare
-/// `putImageData` would overwrite them).
+/// On a canvas an opaque image is put in place; one with transparent
+/// pixels goes through a scratch canvas and `drawImage`, so that they
+/// leave what is under them (a bare `putImageData` would overwrite them).
 impl CellRaster for PageBackend<'_> {
     fn paint_rgba(
         &mut self,
@@ -118,11 +118,17 @@ impl CellRaster for PageBackend<'_> {
         let PageBackend::Canvas(_, context) = self else {
             return Ok(false);
         };
+        let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), size.0, size.1)
+            .map_err(js_failure)?;
+        if rgba.chunks_exact(4).all(|p| p[3] == 255) {
+            context
+                .put_image_data(&image, f64::from(pos.0), f64::from(pos.1))
+                .map_err(js_failure)?;
+            return Ok(true);
+        }
         let Some((scratch, scratch_context)) = scratch_canvas(size)? else {
             return Ok(false);
         };
-        let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), size.0, size.1)
-            .map_err(js_failure)?;
         scratch_context
             .put_image_data(&image, 0.0, 0.0)
             .map_err(js_failure)?;
