@@ -34,14 +34,24 @@ fn figure_median(mut v: Vec<f64>) -> f64 {
 /// Every figure as (key, value); `log` prints each line as it is done.
 fn figures(now: &dyn Fn() -> f64, log: &dyn Fn(&str)) {
     let (contact, creepage) = figure_case();
-    for (n, reps, inner) in [(100usize, 31, 20), (1000, 15, 1)] {
+    // Each timed run long enough for the browser's clock (performance.now
+    // is coarsened to 0.1 ms without cross-origin isolation) and the
+    // pauses of its page: 1000 solves of 100 x 100, about 25 ms.
+    for (n, reps, inner) in [(100usize, 15, 1000), (1000, 15, 1)] {
         let o = FastsimOptions {
             nx: n,
             ny: n,
             ..FastsimOptions::default()
         };
         let mut s = FastsimSolver::new();
-        s.solve(&contact, &creepage, &o).unwrap();
+        // Warm up for 300 ms: the browser runs a function in its baseline
+        // compiler until the optimised code is ready, which on a loaded
+        // machine took part of the timed runs (100 x 100 read 3.1 to 5.9
+        // ns in three rounds of one `make bench`, natively 1.93 to 1.95).
+        let t0 = now();
+        while now() - t0 < 300.0 {
+            s.solve(&contact, &creepage, &o).unwrap();
+        }
         let mut t = Vec::new();
         for _ in 0..reps {
             let t0 = now();
