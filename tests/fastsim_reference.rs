@@ -952,3 +952,15 @@ fn modified_fastsim_parameters_out_of_range_name_the_field() {
         assert_eq!(e.field(), field);
     }
 }
+
+mod lane_pairs {
+    include!("common/lane_pairs.rs");
+}
+
+/// The solve's lane-pair march (SSE2 here) gives the strip-by-strip
+/// march's bits (tests/common/lane_pairs.rs; tests/web.rs runs the same
+/// check in the browser).
+#[test]
+fn lane_pairs_give_the_strip_march_to_the_bit() {
+    lane_pairs::lane_pairs_give_the_strip_march_to_the_bit();
+}

@@ -645,64 +645,13 @@ fn calculator_draws_the_wheel_and_rail_panel_from_its_table() {
     assert!(calc.geometry_status().starts_with("Computing"));
 }
 
-/// The page's module marches FASTSIM's strips two per SIMD instruction;
-/// the strips marched again one by one, element by element, give the
-/// solve's totals to the bit (as natively with SSE2: src/fastsim's
-/// `lane_pair_march_is_the_strip_march_to_the_bit`).
+mod lane_pairs {
+    include!("common/lane_pairs.rs");
+}
+
+/// The page's module marches FASTSIM's strips two per SIMD instruction:
+/// the same bits as the strip-by-strip march (tests/common/lane_pairs.rs).
 #[wasm_bindgen_test]
 fn fastsim_lane_pairs_give_the_strip_march_to_the_bit() {
-    use railcontact::contact::Contact;
-    use railcontact::creepage::Creepage;
-    use railcontact::fastsim::{FastsimOptions, FastsimSolver, StripElement, TractionBound};
-    use railcontact::hertz::ContactEllipse;
-    use railcontact::kalker::kalker_coefficients_tabulated;
-    use railcontact::map::GridMethod;
-    use railcontact::material::Material;
-    let m = Material::from_shear(8.2e10, 0.25).unwrap();
-    let k = kalker_coefficients_tabulated(1.0, 0.25).unwrap();
-    let e = ContactEllipse::new(0.006, 0.004).unwrap();
-    let c = Contact::with_coefficients(m, e, k, 1e5, 0.3).unwrap();
-    let mut s = FastsimSolver::new();
-    let mut slipping_cases = 0;
-    for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
-        for (xi, eta, phi) in [
-            (0.0, 0.0, 0.0),
-            (1e-3, 5e-4, 0.3),
-            (-2e-3, 1e-3, -1.5),
-            (5e-2, -5e-2, 3.0),
-        ] {
-            for (nx, ny) in [(20, 16), (13, 15), (40, 40), (2, 2)] {
-                let o = FastsimOptions {
-                    nx,
-                    ny,
-                    bound,
-                    ..FastsimOptions::default()
-                };
-                let r = s
-                    .solve(&c, &Creepage::new(xi, eta, phi).unwrap(), &o)
-                    .unwrap();
-                let (mut fx, mut fy, mut mz, mut pow, mut slipping) = (0.0, 0.0, 0.0, 0.0, 0);
-                for j in 0..ny {
-                    let t = s.march_strip(j, &mut |_: usize, e: &StripElement| {
-                        slipping += e.slipping as usize;
-                    });
-                    (fx, fy, mz, pow) = (fx + t.fx, fy + t.fy, mz + t.mz, pow + t.power);
-                }
-                let at = format!("{bound:?} {xi} {eta} {phi} {nx}x{ny}");
-                assert_eq!(
-                    [fx, fy, mz, pow].map(f64::to_bits),
-                    [r.fx, r.fy, r.mz, r.friction_power_per_speed].map(f64::to_bits),
-                    "{at}"
-                );
-                let map = s.map();
-                let area: f64 = (0..map.len())
-                    .map(|k| map.slip[k] as f64 * map.dx[k] * map.dy[k])
-                    .sum();
-                let total: f64 = (0..map.len()).map(|k| map.dx[k] * map.dy[k]).sum();
-                assert!((area / total - r.slip_fraction).abs() < 1e-12, "{at}");
-                slipping_cases += (slipping > 0) as usize;
-            }
-        }
-    }
-    assert!(slipping_cases >= 20, "{slipping_cases}");
+    lane_pairs::lane_pairs_give_the_strip_march_to_the_bit();
 }

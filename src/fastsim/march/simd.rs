@@ -6,8 +6,8 @@
 //! Each lane does the scalar [`StripMarch::step`]'s operations in its
 //! order (IEEE addition, multiplication, division and square root are
 //! correctly rounded per lane, and Rust fuses no multiply-add), so the
-//! totals are the same to the bit: a test compares them with the strip
-//! march, natively and in the browser. A pair with no slipping lane
+//! totals are the same to the bit: tests/common/lane_pairs.rs compares
+//! them with the strip march, natively and in the browser. A pair with no slipping lane
 //! costs no square root or division; a pair with one computes the
 //! saturation in both lanes and keeps it where the lane slips, so the
 //! saturation's chain from element to element (a square root and a
