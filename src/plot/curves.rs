@@ -84,6 +84,31 @@ pub fn drawn_points(curves: &Curves, style: &CurveStyle) -> Vec<DrawnSeries> {
         .collect()
 }
 
+/// For each drawn series, the first series drawn after it (so on top of
+/// it) that hides it: at every x where either is inside the band
+/// y_min..=y_max both are, and they differ by at most `tolerance` in y.
+/// Series on different x points (difference mode, where each keeps its
+/// own finite points) are compared only when their x points agree.
+pub fn covered_by(drawn: &[DrawnSeries], tolerance: f64, band: (f64, f64)) -> Vec<Option<usize>> {
+    let inside = |y: f64| (band.0..=band.1).contains(&y);
+    let hides = |lower: &[(f64, f64)], upper: &[(f64, f64)]| {
+        lower.len() >= 2
+            && lower.len() == upper.len()
+            && lower.iter().zip(upper).all(|(&(xl, yl), &(xu, yu))| {
+                xl == xu
+                    && match (inside(yl), inside(yu)) {
+                        (true, true) => (yl - yu).abs() <= tolerance,
+                        (false, false) => true,
+                        _ => false,
+                    }
+            })
+            && lower.iter().any(|p| inside(p.1))
+    };
+    (0..drawn.len())
+        .map(|i| (i + 1..drawn.len()).find(|&j| hides(&drawn[i].2, &drawn[j].2)))
+        .collect()
+}
+
 /// The points of a curve up to where it first leaves y_min..=y_max (the
 /// unbounded linear theory), ending on the band's edge, so that a clipped
 /// line is not drawn as a false plateau.
@@ -157,8 +182,16 @@ pub fn draw_saturation_curves<DB: DrawingBackend>(
         [(x_min, line), (x_max, line)],
         pal.foreground.mix(0.5).stroke_width(pal.px(1.0)),
     ))?;
+    // A curve that another one drawn later covers is named in the legend
+    // as under it: otherwise the legend lists a colour the chart does not
+    // show (Shen-Hedrick-Elkins is Vermeulen-Johnson without lateral
+    // creepage and spin, for one).
+    let (_, yr) = chart.plotting_area().get_pixel_range();
+    let per_pixel = (y_max - y_min) / f64::from((yr.end - yr.start).max(1));
+    let tolerance = per_pixel * f64::from(pal.px(2.0)) / 2.0;
+    let under = covered_by(&drawn, tolerance, (y_min, y_max));
     let mut legend = Vec::new();
-    for (name, label, points) in &drawn {
+    for (i, (name, label, points)) in drawn.iter().enumerate() {
         let colour = series_colour(name);
         let width = pal.px(if name == "fastsim" { 3.0 } else { 2.0 });
         let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
@@ -170,7 +203,11 @@ pub fn draw_saturation_curves<DB: DrawingBackend>(
             )?;
         }
         chart.draw_series(LineSeries::new(line, colour.stroke_width(width)))?;
-        legend.push((label.clone(), colour));
+        let label = match under[i] {
+            Some(j) => format!("{label} (under {})", drawn[j].1),
+            None => label.clone(),
+        };
+        legend.push((label, colour));
     }
     if !difference && !style.exact.is_empty() && (style.visible)("exact") {
         let xs: Vec<f64> = style.exact.iter().map(|p| p.0).collect();
@@ -269,6 +306,89 @@ mod tests {
         assert!(svg.matches("<polyline").count() >= curves.series.len() - 1);
         assert!(frame.left < frame.right && frame.top < frame.bottom);
         assert_eq!((frame.x_min, frame.x_max), (0.0, 10.0));
+    }
+
+    #[test]
+    fn a_curve_is_under_a_later_one_only_where_that_one_hides_it() {
+        let line = |name: &str, ys: &[f64]| -> DrawnSeries {
+            let points = ys.iter().enumerate().map(|(i, &y)| (i as f64, y)).collect();
+            (name.to_string(), name.to_uppercase(), points)
+        };
+        let drawn = [
+            line("a", &[0.0, 0.5, 0.9]),
+            line("b", &[0.0, 0.5005, 0.9]),
+            line("c", &[0.0, 0.52, 0.9]),
+            line("d", &[0.0, 0.52, 0.9]),
+            line("e", &[0.0, 0.9, 1.8]),
+            line("f", &[0.0, 0.9, 1.1]),
+        ];
+        let under = covered_by(&drawn, 0.001, (-0.05, 1.2));
+        // a under b (0.0005 apart), not under c (0.02 apart); b is drawn
+        // last of the pair, so it is not under a; c under d (the same);
+        // e leaves the band where f does not.
+        assert_eq!(under, vec![Some(1), None, Some(3), None, None, None]);
+        let on_other_points = [line("a", &[0.0, 0.5]), line("b", &[0.0, 0.5, 0.9])];
+        assert_eq!(
+            covered_by(&on_other_points, 0.001, (-0.05, 1.2)),
+            vec![None, None]
+        );
+    }
+
+    #[test]
+    fn the_legend_names_a_hidden_curve_as_under_the_one_that_covers_it() {
+        let legend_of = |creepage: &str, direction: SweepDirection, to: f64| {
+            let case = parse_case(&format!(
+                r#"{{"normal_load": 1e5, "friction": 0.3, "material": {{"poisson_ratio": 0.25}},
+                    "contact": {{"semi_axes": {{"a": 0.006, "b": 0.004}}}}, "creepage": {creepage}}}"#
+            ))
+            .unwrap();
+            let spec = SweepSpec {
+                direction,
+                from: 0.0,
+                to,
+                points: 100,
+            };
+            let curves = saturation_curves(&case, &spec).unwrap();
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, (900, 480)).into_drawing_area();
+                let style = CurveStyle {
+                    x_factor: 1e3,
+                    x_label: "xi [per mille]",
+                    visible: &|_: &str| true,
+                    operating: &[],
+                    palette: Palette::LIGHT,
+                    exact: &[],
+                    difference: false,
+                };
+                draw_saturation_curves(&root, &curves, &style).unwrap();
+                root.present().unwrap();
+            }
+            svg
+        };
+        // Without lateral creepage and spin, Shen-Hedrick-Elkins is
+        // Vermeulen-Johnson; with spin it saturates the spin's force too
+        // (a combined sweep scales the case's creepages by x).
+        let pure = legend_of(
+            r#"{"longitudinal": 0.001}"#,
+            SweepDirection::Longitudinal,
+            0.01,
+        );
+        assert!(
+            pure.contains("Vermeulen-Johnson (under Shen-Hedrick-Elkins)"),
+            "{pure}"
+        );
+        assert!(!pure.contains("Kalker linear theory (under"));
+        let with_spin = legend_of(
+            r#"{"longitudinal": 0.001, "spin": 2.0}"#,
+            SweepDirection::Combined,
+            10.0,
+        );
+        assert!(with_spin.contains("Vermeulen-Johnson"));
+        assert!(
+            !with_spin.contains("Vermeulen-Johnson (under"),
+            "{with_spin}"
+        );
     }
 
     #[test]
