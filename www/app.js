@@ -1175,15 +1175,6 @@ function tellParentHeight() {
   }).observe(document.body);
 }
 
-function markEmbed() {
-  if (!embed) return;
-  document.body.classList.add("embed");
-  const panel = $(`panel-${embed.replace(/[^a-z]/g, "")}`) ?? $("panel-curves");
-  panel.classList.add("embedded");
-  // The embed has no status line of its own: errors show above its panel.
-  panel.prepend($("status"));
-}
-
 // This script is loaded async: the module is compiled and instantiated
 // while the document is still being parsed, and the page is built once
 // both are done.
@@ -1194,7 +1185,6 @@ const moduleReady = init();
 
 Promise.all([moduleReady, documentParsed]).then(() => {
   performance.mark("railcontact-init");
-  markEmbed();
   calc = new Calculator();
   inputs = JSON.parse(calc.inputs());
   models = JSON.parse(calc.models());

@@ -204,7 +204,7 @@ pub fn draw_saturation_curves<DB: DrawingBackend>(
         }
         chart.draw_series(LineSeries::new(line, colour.stroke_width(width)))?;
         let label = match under[i] {
-            Some(j) => format!("{label} (under {})", drawn[j].1),
+            Some(j) => format!("{label}, under {}", drawn[j].1),
             None => label.clone(),
         };
         legend.push((label, colour));
@@ -375,10 +375,10 @@ mod tests {
             0.01,
         );
         assert!(
-            pure.contains("Vermeulen-Johnson (under Shen-Hedrick-Elkins)"),
+            pure.contains("Vermeulen-Johnson, under Shen-Hedrick-Elkins"),
             "{pure}"
         );
-        assert!(!pure.contains("Kalker linear theory (under"));
+        assert!(!pure.contains("Kalker linear theory, under"));
         let with_spin = legend_of(
             r#"{"longitudinal": 0.001, "spin": 2.0}"#,
             SweepDirection::Combined,
@@ -386,7 +386,7 @@ mod tests {
         );
         assert!(with_spin.contains("Vermeulen-Johnson"));
         assert!(
-            !with_spin.contains("Vermeulen-Johnson (under"),
+            !with_spin.contains("Vermeulen-Johnson, under"),
             "{with_spin}"
         );
     }
