@@ -1175,13 +1175,14 @@ function tellParentHeight() {
   }).observe(document.body);
 }
 
-// This script is loaded async: the module is compiled and instantiated
-// while the document is still being parsed, and the page is built once
-// both are done.
+// This script is loaded async: the module is compiled (from boot.js on)
+// and instantiated while the document is still being parsed, and the
+// page is built once both are done.
 const documentParsed = document.readyState === "loading"
   ? new Promise((resolve) => document.addEventListener("DOMContentLoaded", resolve, { once: true }))
   : Promise.resolve();
-const moduleReady = init();
+const moduleReady = Promise.resolve(window.railcontactModule)
+  .then((compiled) => init(compiled ? { module_or_path: compiled } : undefined));
 
 Promise.all([moduleReady, documentParsed]).then(() => {
   performance.mark("railcontact-init");

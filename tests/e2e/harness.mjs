@@ -105,6 +105,6 @@ export async function dragLatency(page, id, moves) {
 // What the page loads, gzip -9, in bytes: HTML, JS, the workers, CSS and
 // the module (the page's weight as the tests and `make bench` print it).
 export function pageWeight(root = WWW) {
-  const files = ["index.html", "embed.js", "app.js", "exact-worker.js", "depth-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"];
+  const files = ["index.html", "boot.js", "app.js", "exact-worker.js", "depth-worker.js", "style.css", "pkg/railcontact.js", "pkg/railcontact_bg.wasm"];
   return files.reduce((sum, f) => sum + gzipSync(readFileSync(path.join(root, f)), { level: 9 }).length, 0);
 }

@@ -1,13 +1,20 @@
 // The page's first script, a classic one at the end of <body>: it runs
-// when the document has been parsed, before the first layout.
+// when the document has been parsed, before the first layout, and before
+// app.js (a module, loaded async) whose imports take longer to come in.
 //
+// - It starts compiling the module (app.js instantiates what it gets
+//   here; on any failure, a server sending the module with another MIME
+//   type say, app.js loads it the usual way).
 // - An embedded panel (?embed=NAME) is marked here, so that the first
 //   layout is already the embed's: one panel, no inputs.
 // - As a parser-blocking script it also waits for style.css. Chromium
 //   lays the page out when parsing ends; without this script that layout
 //   ran before the stylesheet had been applied and was thrown away when it
-//   came (40 ms of a cold start, measured in headless Chromium).
+//   came.
 {
+  window.railcontactModule = typeof WebAssembly === "object" && typeof WebAssembly.compileStreaming === "function"
+    ? WebAssembly.compileStreaming(fetch("pkg/railcontact_bg.wasm")).catch(() => undefined)
+    : undefined;
   const embed = new URLSearchParams(location.search).get("embed");
   if (embed) {
     document.body.classList.add("embed");
