@@ -1175,12 +1175,14 @@ function tellParentHeight() {
   }).observe(document.body);
 }
 
-// This script is loaded async: the module is compiled (from boot.js on)
-// and instantiated while the document is still being parsed, and the
-// page is built once both are done.
+// This script is loaded async. The module is compiled from the end of
+// parsing on (boot.js starts it), or from here should this script run
+// first; the page is built once the module is instantiated and the
+// document parsed.
 const documentParsed = document.readyState === "loading"
   ? new Promise((resolve) => document.addEventListener("DOMContentLoaded", resolve, { once: true }))
   : Promise.resolve();
+if (!("railcontactModule" in window)) window.railcontactModule = undefined;
 const moduleReady = Promise.resolve(window.railcontactModule)
   .then((compiled) => init(compiled ? { module_or_path: compiled } : undefined));
 
