@@ -86,7 +86,7 @@ pub fn drawn_points(curves: &Curves, style: &CurveStyle) -> Vec<DrawnSeries> {
 
 /// For each drawn series, the first series drawn after it (so on top of
 /// it) that hides it: at every x where either is inside the band
-/// y_min..=y_max both are, and they differ by at most `tolerance` in y.
+/// y_min..=y_max, both are, and they differ by at most `tolerance` in y.
 /// Series on different x points (difference mode, where each keeps its
 /// own finite points) are compared only when their x points agree.
 pub fn covered_by(drawn: &[DrawnSeries], tolerance: f64, band: (f64, f64)) -> Vec<Option<usize>> {
@@ -188,6 +188,7 @@ pub fn draw_saturation_curves<DB: DrawingBackend>(
     // creepage and spin, for one).
     let (_, yr) = chart.plotting_area().get_pixel_range();
     let per_pixel = (y_max - y_min) / f64::from((yr.end - yr.start).max(1));
+    // One CSS pixel.
     let tolerance = per_pixel * f64::from(pal.px(2.0)) / 2.0;
     let under = covered_by(&drawn, tolerance, (y_min, y_max));
     let mut legend = Vec::new();
